@@ -1,0 +1,50 @@
+#include "physics/BowedString.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace arco {
+
+BowedString::BowedString(const BowedStringSetup& setup)
+    : setup_(setup),
+      scheme_(makeStringScheme(setup.geometry)),
+      solver_(FrictionCurve(setup.friction, setup.frictionScale), setup.solver),
+      inverseTwoK_(0.5 / scheme_.k)
+{
+    if (scheme_.intervals + 1 > kMaxGridPoints)
+        throw std::invalid_argument("at most " + std::to_string(kMaxGridPoints) + " grid points");
+    reset();
+}
+
+void BowedString::reset()
+{
+    a_.fill(0.0);
+    b_.fill(0.0);
+    c_.fill(0.0);
+    phase_ = ContactPhase::Stick;
+    lastV_ = lastVStar_ = laggedV_ = 0.0;
+    lastSlope_ = 1.0;
+}
+
+void BowedString::setDisplacement(std::span<const double> u)
+{
+    if (u.size() != static_cast<std::size_t>(scheme_.intervals + 1))
+        throw std::invalid_argument("displacement needs " + std::to_string(scheme_.intervals + 1) + " values, got " +
+                                    std::to_string(u.size()));
+    reset();
+    for (int l = 1; l < scheme_.intervals; ++l)
+        now_[l] = before_[l] = u[static_cast<std::size_t>(l)];
+}
+
+void BowedString::setFrictionScale(double scale)
+{
+    if (scale == solver_.friction().scale())
+        return;
+    setup_.frictionScale = scale;
+    const double a = solver_.coefficient();
+    solver_ = ContactSolver(FrictionCurve(setup_.friction, scale), setup_.solver);
+    solver_.setCoefficient(a);
+}
+
+} // namespace arco

@@ -1,0 +1,142 @@
+#pragma once
+// A bowed string: the finite-difference scheme of StringScheme driven at the bow node by the
+// friction force, resolved implicitly every sample (or, for demonstration only, lagged one step).
+// Fixed-size storage and no allocation after construction: step() is safe on an audio thread.
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "physics/ContactSolver.h"
+#include "physics/StringScheme.h"
+
+namespace arco {
+
+enum class ContactMode : std::uint8_t {
+    Implicit,  // the paper's scheme
+    Explicit,  // friction from the previous sample's v_rel: kept only to show it never sticks
+};
+
+struct BowedStringSetup {
+    StringGeometry geometry;
+    FrictionConstants friction;
+    double frictionScale = 1.0;
+    ContactMode contact = ContactMode::Implicit;
+    ContactSolverSettings solver;
+};
+
+struct StringSample {
+    double bridgeForce;       // N, T du/dx at x = 0: the audio output
+    double relativeVelocity;  // m/s, v_rel = u_t(x_B) - v_b
+    double bowDisplacement;   // m, u at the bow node
+    double frictionForce;     // N, f_bow on the string
+    ContactPhase phase;
+};
+
+// Counters over the life of the string (or since resetCounters): how hard the solve worked.
+struct ContactCounters {
+    std::uint64_t solves = 0;
+    std::uint64_t iterations = 0;
+    std::uint64_t bisections = 0;   // solves in which bisection replaced a Newton step
+    std::uint64_t capped = 0;       // solves that hit the iteration cap
+};
+
+class BowedString {
+public:
+    static constexpr int kMaxGridPoints = 1024;
+
+    explicit BowedString(const BowedStringSetup& setup = {});
+
+    const StringScheme& scheme() const { return scheme_; }
+    const BowedStringSetup& setup() const { return setup_; }
+    double sampleRate() const { return scheme_.sampleRate; }
+
+    // One sample under contact force F_N (N, >= 0) and bow speed v_b (m/s).
+    StringSample step(double contactForce, double bowSpeed)
+    {
+        double* __restrict next = next_;
+        const double* __restrict now = now_;
+        const double* __restrict before = before_;
+        const int n = scheme_.intervals;
+        const double cU = scheme_.cU, cUn = scheme_.cUn, cP = scheme_.cP, cPn = scheme_.cPn;
+        for (int l = 1; l < n; ++l)
+            next[l] = cU * now[l] + cUn * (now[l - 1] + now[l + 1]) + cP * before[l] +
+                      cPn * (before[l - 1] + before[l + 1]);
+
+        const int b = scheme_.bowNode;
+        const double free = next[b];
+        const double vStar = (free - before[b]) * inverseTwoK_ - bowSpeed;
+        StringSample out;
+        if (setup_.contact == ContactMode::Implicit) {
+            solver_.setCoefficient(scheme_.aPerNewton * contactForce);
+            const double guess = lastV_ + (vStar - lastVStar_) / lastSlope_;
+            const ContactSolution sol = solver_.solve(vStar, phaseForSelection(), guess);
+            counters_.solves++;
+            counters_.iterations += sol.iterations;
+            counters_.bisections += sol.bisected;
+            counters_.capped += sol.capped;
+            // f = -F_N phi(v_rel), and a phi = v* - v_rel at the root, so f = (v_rel - v*) / aPerNewton.
+            out.frictionForce = (sol.relativeVelocity - vStar) / scheme_.aPerNewton;
+            out.relativeVelocity = sol.relativeVelocity;
+            out.phase = sol.phase;
+            lastSlope_ = sol.slope > 0.0 ? sol.slope : 1.0;
+            lastVStar_ = vStar;
+            lastV_ = sol.relativeVelocity;
+            phase_ = sol.phase;
+            next[b] = free + scheme_.forceGain * out.frictionForce;
+        } else {
+            out.frictionForce = -contactForce * solver_.friction().phi(laggedV_);
+            next[b] = free + scheme_.forceGain * out.frictionForce;
+            out.relativeVelocity = (next[b] - before[b]) * inverseTwoK_ - bowSpeed;
+            laggedV_ = out.relativeVelocity;
+            out.phase = std::fabs(out.relativeVelocity) < solver_.settings().stickThreshold
+                            ? ContactPhase::Stick
+                            : (out.relativeVelocity > 0 ? ContactPhase::SlipPositive : ContactPhase::SlipNegative);
+        }
+        out.bowDisplacement = next[b];
+        out.bridgeForce = scheme_.tension * next[1] / scheme_.h;
+        // Rotate time levels: before <- now <- next.
+        double* recycled = before_;
+        before_ = now_;
+        now_ = next_;
+        next_ = recycled;
+        return out;
+    }
+
+    // Back to rest, contact phase "stick" (a bow placed on a string at rest grips it).
+    void reset();
+    // Start from rest at displacement u (size gridPoints, ends ignored): a pluck or a mode shape.
+    void setDisplacement(std::span<const double> u);
+    // Current displacement u^n over all grid points.
+    std::span<const double> displacement() const { return {now_, static_cast<std::size_t>(scheme_.intervals + 1)}; }
+
+    void setFrictionScale(double scale);
+    ContactPhase phase() const { return phase_; }
+    const ContactCounters& counters() const { return counters_; }
+    void resetCounters() { counters_ = {}; }
+    const ContactSolver& solver() const { return solver_; }
+
+private:
+    ContactPhase phaseForSelection() const
+    {
+        if (setup_.solver.phaseRule == PhaseRule::Branch)
+            return phase_;
+        if (std::fabs(lastV_) < setup_.solver.stickThreshold)
+            return ContactPhase::Stick;
+        return lastV_ > 0.0 ? ContactPhase::SlipPositive : ContactPhase::SlipNegative;
+    }
+
+    BowedStringSetup setup_;
+    StringScheme scheme_;
+    ContactSolver solver_;
+    double inverseTwoK_;
+    std::array<double, kMaxGridPoints> a_{}, b_{}, c_{};
+    double* next_ = a_.data();
+    double* now_ = b_.data();
+    double* before_ = c_.data();
+    ContactPhase phase_ = ContactPhase::Stick;
+    double lastV_ = 0.0, lastVStar_ = 0.0, lastSlope_ = 1.0, laggedV_ = 0.0;
+    ContactCounters counters_;
+};
+
+} // namespace arco

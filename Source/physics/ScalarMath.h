@@ -1,0 +1,297 @@
+#pragma once
+// Inline, full-precision replacements for the two transcendental functions of the friction law
+//   phi(v) = [a1 e^{-|v|/v1} + a2 e^{-|v|/v2} + mu_c] * (2/pi) atan(v/v_eps),
+// which is evaluated 1-3 times per audio sample inside the contact Newton solve.
+//
+// Why not std::exp / std::atan: they are out-of-line calls with special-case dispatch (glibc's atan
+// also has multi-stage fallbacks) and cannot be overlapped with the surrounding arithmetic.  These
+// are a few dozen straight-line flops each, with no tables, no errno, no heap and one rarely-taken
+// branch (expNegative, for arguments past the normal range).  They are NOT fast-math approximations:
+// measured against a long double reference (Tests/test_scalar_math.cpp) both stay within about half
+// an ulp of the correctly rounded value, i.e. they return the correctly rounded double for almost all
+// arguments and the neighbouring double otherwise.
+//
+// Exactness arguments rely on IEEE double arithmetic in round-to-nearest.  They hold with or without
+// FMA hardware and with or without -ffp-contract: every step that must be exact is exact either way,
+// and where an exact product error is needed the code uses std::fma when __FMA__ is defined and a
+// Dekker/Veltkamp split otherwise.  Polynomial coefficients are minimax fits for relative error,
+// derived for this file with a weighted Remez exchange in mpmath (50 digits), with the coefficients
+// rounded to double one at a time and the rest refitted.
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+namespace arco::scalar_math {
+
+namespace detail {
+
+// a*b + c, fused when the target has FMA (std::fma then compiles to one instruction).
+inline double madd(double a, double b, double c) noexcept
+{
+#if defined(__FMA__)
+    return std::fma(a, b, c);
+#else
+    return a * b + c;
+#endif
+}
+
+// The exact rounding error of the product p = fl(a*b): a*b - p (barring underflow).
+inline double productError(double a, double b, double p) noexcept
+{
+#if defined(__FMA__)
+    return std::fma(a, b, -p);
+#else
+    // Veltkamp split into 26-bit halves, then Dekker's exact product.
+    constexpr double kSplitter = 134217729.0;   // 2^27 + 1
+    const double ca = kSplitter * a;
+    const double aHi = ca - (ca - a);
+    const double aLo = a - aHi;
+    const double cb = kSplitter * b;
+    const double bHi = cb - (cb - b);
+    const double bLo = b - bHi;
+    return ((aHi * bHi - p) + aHi * bLo + aLo * bHi) + aLo * bLo;
+#endif
+}
+
+// 2^-k as a double, for -1022 <= k <= 1022, built directly from the exponent field.
+inline double powerOfTwoNegative(std::int64_t k) noexcept
+{
+    return std::bit_cast<double>(static_cast<std::uint64_t>(1023 - k) << 52);
+}
+
+// ---- e^x on the reduced interval --------------------------------------------------------------
+// e^s = 1 + s + s^2/2 + s^3 R(s), R(s) = sum_{j=1}^{10} q_j s^{j-1}, |s| <= ln2/2 (fitted on
+// ln2/2 * 1.0005; 1, 1 and 1/2 are kept exact); relative error with these double coefficients
+// below 1.4e-18 (0.012 * 2^-53).
+inline constexpr double kExpQ1 = 0x1.555555555555ap-3;
+inline constexpr double kExpQ2 = 0x1.5555555555562p-5;
+inline constexpr double kExpQ3 = 0x1.111111110f309p-7;
+inline constexpr double kExpQ4 = 0x1.6c16c16c155dep-10;
+inline constexpr double kExpQ5 = 0x1.a01a01b10e1b9p-13;
+inline constexpr double kExpQ6 = 0x1.a01a011794c53p-16;
+inline constexpr double kExpQ7 = 0x1.71ddf43890f4cp-19;
+inline constexpr double kExpQ8 = 0x1.27e76e9ea9b69p-22;
+inline constexpr double kExpQ9 = 0x1.af69fcc30b7f8p-26;
+inline constexpr double kExpQ10 = 0x1.1999beacd12efp-29;
+
+inline constexpr double kLog2e = 0x1.71547652b82fep+0;
+// ln2 = kLn2Hi + kLn2Lo with kLn2Hi carrying 42 significant bits, so k * kLn2Hi is exact for
+// |k| < 2^11 and x - k * kLn2Hi is exact (Sterbenz-like) without needing an FMA.
+inline constexpr double kLn2Hi = 0x1.62e42fefa3800p-1;
+inline constexpr double kLn2Lo = 0x1.ef35793c76730p-45;
+// Adding 1.5 * 2^52 rounds a double of magnitude < 2^51 to the nearest integer, which then sits in
+// the low mantissa bits of the sum.
+inline constexpr double kRoundShifter = 0x1.8p52;
+
+struct ExpParts {
+    double scale;   // 2^-k, valid for |k| <= 1022
+    double head;    // 1 + s + s^2/2, rounded
+    double tail;    // the rest: e^{-x} = 2^-k (head + tail), head + tail good to ~2^-60 relative
+    double kd;      // k as a double
+};
+
+// Splits e^{-x} = 2^-k e^{s + cs} with s + cs = k ln2 - x to ~2^-100 and |s| <= ln2/2, then
+// evaluates e^{s + cs} as head + tail, where head carries the large terms 1 + s + s^2/2 and tail
+// collects their exact rounding errors plus the (small, < 0.0075) rest of the series, so that the
+// only sizeable rounding left is the caller's final one.  Requires |x| < 1024 (callers clamp).
+inline ExpParts expNegativeParts(double x) noexcept
+{
+    const double t = madd(x, kLog2e, kRoundShifter);
+    const double kd = t - kRoundShifter;                 // k = round(x / ln2), exactly
+    // 2^-k from the low bits of t: bits(t) = bits(shifter) + k, and bits(shifter) << 52 == 0.
+    const std::uint64_t kShifted = std::bit_cast<std::uint64_t>(t) << 52;
+    const double scale = std::bit_cast<double>((std::uint64_t{1023} << 52) - kShifted);
+
+    const double sHi = kd * kLn2Hi - x;                  // exact (also if contracted to an FMA)
+    const double sLo = kd * kLn2Lo;                      // |sLo| < 2e-10, its rounding is irrelevant
+    const double s = sHi + sLo;                          // |s| <= ln2/2 (+ a few ulps)
+    const double cs = (sHi - s) + sLo;                   // the rounding error of s (Fast2Sum)
+
+    // 1 + s + s^2/2 as head + (exact corrections).
+    const double s2 = s * s;
+#if defined(__FMA__)
+    const double s2Error = std::fma(s, s, -s2);
+#else
+    const double s2Error = productError(s, s, s2);
+#endif
+    const double oneS = 1.0 + s;
+    const double oneSError = (1.0 - oneS) + s;           // exact, since |s| < 1
+    const double halfS2 = 0.5 * s2;                      // exact
+    const double head = oneS + halfS2;
+    const double headError = (oneS - head) + halfS2;     // exact (Fast2Sum, |oneS| > |halfS2|)
+
+    // Estrin evaluation of s^3 R(s) = sum_{j=1}^{10} q_j s^{j+2}.
+    const double s3 = s2 * s;
+    const double s4 = s2 * s2;
+    const double s7 = s3 * s4;
+    const double a0 = madd(kExpQ2, s, kExpQ1);
+    const double a1 = madd(kExpQ4, s, kExpQ3);
+    const double a2 = madd(kExpQ6, s, kExpQ5);
+    const double a3 = madd(kExpQ8, s, kExpQ7);
+    const double a4 = madd(kExpQ10, s, kExpQ9);
+    const double low = madd(s2, a1, a0);                       // q1..q4
+    const double high = madd(s4, a4, madd(s2, a3, a2));        // q5..q10
+
+    // e^{s + cs} = e^s (1 + cs) + O(cs^2), and e^s ~= head to ~s^3/6 (cs is half an ulp of s).
+    const double errors = (headError + oneSError) + madd(0.5, s2Error, cs * head);
+    const double tail = madd(s7, high, madd(s3, low, errors));
+    return {scale, head, tail, kd};
+}
+
+// Arguments outside the fast range (|x| >= 708, or NaN).
+inline double expNegativeWide(double x) noexcept
+{
+    if (x != x) {
+        return x;   // NaN in, NaN out
+    }
+    const double xc = x > 800.0 ? 800.0 : (x < -800.0 ? -800.0 : x);
+    const ExpParts p = expNegativeParts(xc);
+    const auto k = static_cast<std::int64_t>(p.kd);
+    if (k >= 1022) {
+        // Result V = (head + tail) 2^-k near or below 2^-1022.  Scale exactly to W = V 2^1022; if
+        // W < 1 (a subnormal result), round 1 + W once (its grid, 2^-52, is the subnormal grid
+        // scaled by 2^1022) and undo both steps exactly: a single rounding, to the subnormal grid.
+        const double toW = powerOfTwoNegative(k - 1022);
+        const double wHi = p.head * toW;
+        if (wHi < 1.0) {
+            const double wLo = p.tail * toW;
+            const double biased = 1.0 + wHi;
+            const double biasedError = ((1.0 - biased) + wHi) + wLo;
+            const double rounded = biased + biasedError;
+            return (rounded - 1.0) * 0x1p-1022;
+        }
+        // else k == 1022 and head >= 1: normal result, head * 2^-1022 is exact below.
+    }
+    if (k >= -1022) {
+        return madd(p.tail, p.scale, p.head * p.scale);
+    }
+    // e^{|x|} near or past the overflow threshold: scale in two exact halves, overflow to +inf.
+    const std::int64_t k1 = k / 2;
+    const double scale1 = powerOfTwoNegative(k1);
+    const double scale2 = powerOfTwoNegative(k - k1);
+    return madd(p.tail * scale1, scale2, (p.head * scale1) * scale2);
+}
+
+// ---- atan on the reduced interval -------------------------------------------------------------
+// atan(u) = u + u z P(z), z = u^2, |u| <= 2 - sqrt(3) (fitted on (2 - sqrt3) * 1.0001); relative
+// error with these double coefficients below 2.7e-19 (0.0024 * 2^-53).
+inline constexpr double kAtanP0 = -0x1.555555555554dp-2;
+inline constexpr double kAtanP1 = 0x1.9999999997535p-3;
+inline constexpr double kAtanP2 = -0x1.24924922dc0bdp-3;
+inline constexpr double kAtanP3 = 0x1.c71c7083442edp-4;
+inline constexpr double kAtanP4 = -0x1.745cd371271f2p-4;
+inline constexpr double kAtanP5 = 0x1.3b0b14f1e4b85p-4;
+inline constexpr double kAtanP6 = -0x1.10639db3e2af1p-4;
+inline constexpr double kAtanP7 = 0x1.d13a063a82507p-5;
+inline constexpr double kAtanP8 = -0x1.3a716dd37af0dp-5;
+
+// hi + lo pairs (lo = the double nearest to the remainder).
+inline constexpr double kPiOver2Hi = 0x1.921fb54442d18p+0;
+inline constexpr double kPiOver2Lo = 0x1.1a62633145c07p-54;
+inline constexpr double kPiOver3Hi = 0x1.0c152382d7366p+0;
+inline constexpr double kPiOver3Lo = -0x1.ee6913347c2a6p-54;
+inline constexpr double kPiOver6Hi = 0x1.0c152382d7366p-1;
+inline constexpr double kPiOver6Lo = -0x1.ee6913347c2a6p-55;
+inline constexpr double kInvSqrt3Hi = 0x1.279a74590331cp-1;   // tan(pi/6)
+inline constexpr double kInvSqrt3Lo = 0x1.34863e0792bedp-55;
+inline constexpr double kSqrt3Hi = 0x1.bb67ae8584caap+0;      // tan(pi/3)
+inline constexpr double kSqrt3Lo = 0x1.cec95d0b5c1e3p-54;
+inline constexpr double kTanPi12 = 0x1.126145e9ecd56p-2;      // 2 - sqrt3 = tan(pi/12)
+inline constexpr double kTan5Pi12 = 0x1.ddb3d742c2655p+1;     // 2 + sqrt3 = tan(5pi/12)
+// Above this atan(x) rounds to pi/2 anyway; clamping keeps 1/a and a*0 finite for a = inf.
+inline constexpr double kAtanClamp = 0x1p60;
+
+} // namespace detail
+
+// e^{-x}, for x >= 0 (the intended domain; any double is accepted: negative x gives e^{|x|}, which
+// overflows to +inf below -709.78, and NaN gives NaN).  Error within ~0.55 ulp of e^{-x} over the
+// normal range.  For x > 708.4 the result is subnormal and is still correctly rounded from a
+// 2^-60-accurate value (so within 1 ulp of the subnormal grid); beyond x ~ 745.13 it is +0.  Never
+// NaN or Inf for finite x >= 0.  No errno, no FE_* flags beyond those of ordinary arithmetic.
+inline double expNegative(double x) noexcept
+{
+    if (std::fabs(x) < 708.0) [[likely]] {
+        const detail::ExpParts p = detail::expNegativeParts(x);
+        // 2^-k (head + tail): the scaling is exact, so this is the only rounding after the tail sum.
+        return detail::madd(p.tail, p.scale, p.head * p.scale);
+    }
+    return detail::expNegativeWide(x);
+}
+
+// atan(x) for every double: odd (atan(-x) == -atan(x) bit for bit, including -0), +-inf -> +-pi/2
+// (the double nearest pi/2), NaN -> NaN.  Error within ~0.55 ulp.
+//
+// With a = |x|, atan(a) = c + atan(u), u = (a - tan c)/(1 + a tan c), on four ranges:
+//   a <= 2-sqrt3:           c = 0      (u = a)
+//   2-sqrt3 < a <= 1:       c = pi/6   (tan c = 1/sqrt3)
+//   1 < a <= 2+sqrt3:       c = pi/3   (tan c = sqrt3)
+//   a > 2+sqrt3:            c = pi/2   (u = -1/a)
+// so |u| <= 2-sqrt3 = 0.268.  Written uniformly as u = (p a - q)/(q a + p) with (p, q) = (1, 0),
+// (1, 1/sqrt3), (1, sqrt3), (0, 1), selected without branches.  The numerator p a - q_hi is exact,
+// the denominator is carried as hi + lo, and the quotient is corrected by its exact remainder, so u
+// is known to ~2^-100; pi/6, pi/3, pi/2 are hi + lo pairs and c_hi + u is summed exactly (Fast2Sum)
+// before the single final rounding.  One division plus one reciprocal, both issued together.
+inline double atan(double x) noexcept
+{
+    using namespace detail;
+    const double absX = std::fabs(x);
+    const double a = absX > kAtanClamp ? kAtanClamp : absX;   // NaN stays NaN (std::fmin would not)
+
+    const bool above0 = a > kTanPi12;
+    const bool above1 = a > 1.0;
+    const bool above2 = a > kTan5Pi12;
+    const double p = above2 ? 0.0 : 1.0;
+    const double qHi = above2 ? 1.0 : (above1 ? kSqrt3Hi : (above0 ? kInvSqrt3Hi : 0.0));
+    const double qLo = above2 ? 0.0 : (above1 ? kSqrt3Lo : (above0 ? kInvSqrt3Lo : 0.0));
+    const double cHi = above2 ? kPiOver2Hi : (above1 ? kPiOver3Hi : (above0 ? kPiOver6Hi : 0.0));
+    const double cLo = above2 ? kPiOver2Lo : (above1 ? kPiOver3Lo : (above0 ? kPiOver6Lo : 0.0));
+
+    // Numerator n = p a - q = nHi - qLo with nHi exact: in each range a and qHi are close enough
+    // (or one of them is 0) that the difference is representable.
+    const double nHi = p * a - qHi;
+    // Denominator d = q a + p = dHi + dLo.  p - dHi is exact (dHi lies in [1, 8) when p = 1 and is
+    // a when p = 0), so dLo below is dHi's rounding error up to the tiny qLo a term.  The FMA and
+    // the split variants are kept apart so that contraction (-ffp-contract=fast) cannot fuse a
+    // product whose rounding error is being added back separately.
+#if defined(__FMA__)
+    const double dHi = std::fma(qHi, a, p);
+    const double dLo = std::fma(qHi, a, p - dHi) + qLo * a;
+#else
+    const double qa = qHi * a;
+    const double dHi = qa + p;
+    const double dLo = (((p - dHi) + qa) + productError(qHi, a, qa)) + qLo * a;
+#endif
+
+    const double uHi = nHi / dHi;
+    const double inv = 1.0 / dHi;                 // independent of uHi: overlaps the division
+    // Exact remainder nHi - uHi dHi (representable because uHi is the rounded quotient).
+#if defined(__FMA__)
+    const double remainder = std::fma(-uHi, dHi, nHi);
+#else
+    const double product = uHi * dHi;
+    const double remainder = (nHi - product) - productError(uHi, dHi, product);
+#endif
+    // u = uHi + uLo with uLo = (n - uHi d) / d to first order.
+    const double uLo = (remainder - qLo - uHi * dLo) * inv;
+
+    const double z = uHi * uHi;
+    const double z2 = z * z;
+    const double z4 = z2 * z2;
+    const double b0 = madd(kAtanP1, z, kAtanP0);
+    const double b1 = madd(kAtanP3, z, kAtanP2);
+    const double b2 = madd(kAtanP5, z, kAtanP4);
+    const double b3 = madd(kAtanP7, z, kAtanP6);
+    const double poly = madd(z4, madd(z4, kAtanP8, madd(z2, b3, b2)), madd(z2, b1, b0));   // P(z)
+    const double u3 = uHi * z;
+
+    // cHi + uHi exactly as sum + sumError (|cHi| >= |uHi| whenever cHi != 0).
+    const double sum = cHi + uHi;
+    const double sumError = (cHi - sum) + uHi;
+    // atan(uHi + uLo) = atan(uHi) + uLo / (1 + uHi^2) + O(uLo^2).
+    const double tail = (sumError + cLo) + madd(-z, uLo, uLo);
+    const double result = sum + madd(u3, poly, tail);
+    return std::copysign(result, x);
+}
+
+} // namespace arco::scalar_math

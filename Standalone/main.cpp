@@ -1,0 +1,29 @@
+// arco: the headless command line. Each subcommand lives in commands/ and registers itself here.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+#include "commands/Commands.h"
+
+int main(int argc, char** argv)
+{
+    CLI::App app{"arco: a physically modelled bowed violin string (finite-difference string, implicit "
+                 "Stribeck friction). Renders notes, reproduces the paper's experiments, benchmarks."};
+    app.require_subcommand(1);
+    app.set_help_all_flag("--help-all", "Show help for every command");
+    int exitCode = 0;
+    arco::cli::registerSimulate(app, exitCode);
+    arco::cli::registerReproduce(app, exitCode);
+    arco::cli::registerBench(app, exitCode);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "arco: error: %s\n", e.what());
+        return 1;
+    }
+    return exitCode;
+}

@@ -1,0 +1,11 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+file(GLOB ARCO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(arco_tests ${ARCO_TEST_SOURCES})
+target_link_libraries(arco_tests PRIVATE arco_engine arco_cli Catch2::Catch2)
+catch_discover_tests(arco_tests)
+
+# The command line is tested end to end too: exit codes, messages, no partial files.
+add_test(NAME cli.end_to_end COMMAND ${CMAKE_COMMAND} -E env ARCO=$<TARGET_FILE:arco>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)

@@ -1,0 +1,95 @@
+// Physics on short renders: free vibration, Helmholtz at the reference point, the explicit
+// contact's failure to stick, and the scheme's two scale invariances.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "analysis/FreeVibration.h"
+#include "analysis/Invariance.h"
+#include "analysis/Render.h"
+
+using namespace arco;
+
+TEST_CASE("free vibration matches the scheme's analytic mode 1", "[physics]")
+{
+    for (const char* name : {"G", "A", "E"}) {
+        StringGeometry g;
+        g.string = openString(name);
+        const FreeVibrationResult r = measureFreeVibration(g, 1.0);
+        INFO("string " << name);
+        CHECK(std::fabs(r.frequency - r.schemeFrequency) < 0.05);
+        CHECK(r.q == Approx(r.schemeQ).epsilon(0.01));
+        CHECK(r.schemeQ == Approx(900.0).epsilon(2e-3));
+    }
+}
+
+TEST_CASE("Helmholtz motion at the reference point", "[physics]")
+{
+    BowedStringSetup setup;  // A, beta = 0.1
+    HeldBowing bowing;
+    bowing.force = 1.5;
+    bowing.speed = 0.30;
+    const SteadyState s = measureSteadyState(setup, bowing, {AnalysisWindow::Unit::Seconds, 2.0, 0.25});
+    const StickSlipMetrics& m = s.metrics;
+    CHECK(std::fabs(m.stickFraction - (1.0 - setup.geometry.beta)) < 0.015);
+    CHECK(m.slipsPerPeriod == Approx(1.0).margin(0.02));
+    CHECK(m.jitter < 1e-4);
+    CHECK(m.regime == Regime::Helmholtz);
+    // Flattened below the nominal 440 Hz by the bow force.
+    CHECK(m.slipFrequency < 440.0);
+    CHECK(m.slipFrequency > 420.0);
+}
+
+TEST_CASE("the explicit contact never sticks, whatever the force", "[physics]")
+{
+    BowedStringSetup setup;
+    setup.contact = ContactMode::Explicit;
+    for (double force : {0.05, 0.1, 0.2, 0.5, 1.0, 1.5, 2.5, 4.0}) {
+        HeldBowing bowing;
+        bowing.force = force;
+        bowing.speed = 0.30;
+        const SteadyState s = measureSteadyState(setup, bowing, {AnalysisWindow::Unit::Seconds, 0.2, 0.2});
+        INFO("F_N = " << force);
+        CHECK(s.metrics.stickFraction <= 0.35);
+        CHECK(s.metrics.regime != Regime::Helmholtz);
+    }
+}
+
+TEST_CASE("a stopped position is the open string with time relabelled", "[physics][invariance]")
+{
+    // F5 against G6 on E, 16 operating points.
+    const InvarianceResult r = stoppedPositionInvariance(openString("E"), 1, 15, 8000);
+    REQUIRE(r.perPoint.size() == 16);
+    CHECK(r.maxAbsDifference < 1e-11);
+}
+
+TEST_CASE("strings bowed at forces in the ratio of their impedances are one simulation", "[physics][invariance]")
+{
+    const InvarianceResult r = impedanceScaling(openString("G"), openString("E"), 8000);
+    REQUIRE(r.perPoint.size() == 16);
+    CHECK(r.maxAbsDifference < 1e-11);
+
+    // The control: the same force on both strings is a different simulation.
+    BowedStringSetup g, e;
+    g.geometry.string = openString("G");
+    e.geometry.string = openString("E");
+    HeldBowing same;
+    same.force = 1.0;
+    same.speed = 0.3;
+    CHECK(compareRelativeVelocity(g, same, e, same, 8000).maxAbsDifference > 1e-3);
+}
+
+TEST_CASE("frog force is transmitted as alpha(s) and s advances with the bow", "[physics]")
+{
+    BowStroke stroke;
+    CHECK(stroke.transmission() == 1.0);
+    stroke.position = 1.0;
+    CHECK(stroke.transmission() == Approx(0.5));
+    stroke.position = 0.0;
+    stroke.advance(0.3, 1.0);
+    CHECK(stroke.position == Approx(0.3 / kBowLength));
+    for (int i = 0; i < 10; ++i)
+        stroke.advance(0.3, 1.0);
+    CHECK(stroke.position == 1.0);
+}
