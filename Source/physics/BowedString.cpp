@@ -25,6 +25,7 @@ void BowedString::reset()
     phase_ = ContactPhase::Stick;
     lastV_ = lastVStar_ = laggedV_ = 0.0;
     lastSlope_ = 1.0;
+    lastCurvature_ = 0.0;
 }
 
 void BowedString::setDisplacement(std::span<const double> u)

@@ -58,18 +58,24 @@ public:
         const double* __restrict now = now_;
         const double* __restrict before = before_;
         const int n = scheme_.intervals;
-        const double cU = scheme_.cU, cUn = scheme_.cUn, cP = scheme_.cP, cPn = scheme_.cPn;
-        for (int l = 1; l < n; ++l)
-            next[l] = cU * now[l] + cUn * (now[l - 1] + now[l + 1]) + cP * before[l] +
-                      cPn * (before[l - 1] + before[l + 1]);
-
         const int b = scheme_.bowNode;
-        const double free = next[b];
+        const double cU = scheme_.cU, cUn = scheme_.cUn, cP = scheme_.cP, cPn = scheme_.cPn;
+
+        // The bow node first, from scalar loads: the sample-to-sample critical path runs through
+        // the contact solve, and keeping it apart from the vector update of the whole grid lets
+        // the two overlap (and avoids a store-forwarding stall on the wide loads).
+        const double free = cU * now[b] + cUn * (now[b - 1] + now[b + 1]) + cP * before[b] +
+                            cPn * (before[b - 1] + before[b + 1]);
         const double vStar = (free - before[b]) * inverseTwoK_ - bowSpeed;
         StringSample out;
+        double bowValue;
         if (setup_.contact == ContactMode::Implicit) {
             solver_.setCoefficient(scheme_.aPerNewton * contactForce);
-            const double guess = lastV_ + (vStar - lastVStar_) / lastSlope_;
+            // Seed: one Halley step from the previous root towards the new v*, free because F' and
+            // F'' there are known from the last solve (F(v_prev) = v*_prev).
+            const double dv = (vStar - lastVStar_) / lastSlope_;
+            const double bend = dv * lastCurvature_ / (2.0 * lastSlope_);
+            const double guess = lastV_ + (std::fabs(bend) < 0.5 ? dv / (1.0 + bend) : dv);
             const ContactSolution sol = solver_.solve(vStar, phaseForSelection(), guess);
             counters_.solves++;
             counters_.iterations += sol.iterations;
@@ -80,19 +86,25 @@ public:
             out.relativeVelocity = sol.relativeVelocity;
             out.phase = sol.phase;
             lastSlope_ = sol.slope > 0.0 ? sol.slope : 1.0;
+            lastCurvature_ = sol.slope > 0.0 ? sol.curvature : 0.0;
             lastVStar_ = vStar;
             lastV_ = sol.relativeVelocity;
             phase_ = sol.phase;
-            next[b] = free + scheme_.forceGain * out.frictionForce;
+            bowValue = free + scheme_.forceGain * out.frictionForce;
         } else {
             out.frictionForce = -contactForce * solver_.friction().phi(laggedV_);
-            next[b] = free + scheme_.forceGain * out.frictionForce;
-            out.relativeVelocity = (next[b] - before[b]) * inverseTwoK_ - bowSpeed;
+            bowValue = free + scheme_.forceGain * out.frictionForce;
+            out.relativeVelocity = (bowValue - before[b]) * inverseTwoK_ - bowSpeed;
             laggedV_ = out.relativeVelocity;
             out.phase = std::fabs(out.relativeVelocity) < solver_.settings().stickThreshold
                             ? ContactPhase::Stick
                             : (out.relativeVelocity > 0 ? ContactPhase::SlipPositive : ContactPhase::SlipNegative);
         }
+
+        for (int l = 1; l < n; ++l)
+            next[l] = cU * now[l] + cUn * (now[l - 1] + now[l + 1]) + cP * before[l] +
+                      cPn * (before[l - 1] + before[l + 1]);
+        next[b] = bowValue;
         out.bowDisplacement = next[b];
         out.bridgeForce = scheme_.tension * next[1] / scheme_.h;
         // Rotate time levels: before <- now <- next.
@@ -135,7 +147,7 @@ private:
     double* now_ = b_.data();
     double* before_ = c_.data();
     ContactPhase phase_ = ContactPhase::Stick;
-    double lastV_ = 0.0, lastVStar_ = 0.0, lastSlope_ = 1.0, laggedV_ = 0.0;
+    double lastV_ = 0.0, lastVStar_ = 0.0, lastSlope_ = 1.0, lastCurvature_ = 0.0, laggedV_ = 0.0;
     ContactCounters counters_;
 };
 

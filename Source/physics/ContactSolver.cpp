@@ -123,114 +123,21 @@ bool ContactSolver::solveOnBranch(double vStar, ContactPhase branch, double gues
     case ContactPhase::Stick:
         if (std::fabs(vStar) > f.stickLimit)
             return false;
-        out = newtonInBracket(vStar, -f.stickEdge, f.stickEdge, guess);
+        out = solveInBracket(vStar, -f.stickEdge, f.stickEdge, guess);
         break;
     case ContactPhase::SlipPositive:
         if (vStar < f.slipLimit)
             return false;
-        out = newtonInBracket(vStar, f.slipEdge, std::max(vStar, f.slipEdge), guess);
+        out = solveInBracket(vStar, f.slipEdge, std::max(vStar, f.slipEdge), guess);
         break;
     case ContactPhase::SlipNegative:
         if (vStar > -f.slipLimit)
             return false;
-        out = newtonInBracket(vStar, std::min(vStar, -f.slipEdge), -f.slipEdge, guess);
+        out = solveInBracket(vStar, std::min(vStar, -f.slipEdge), -f.slipEdge, guess);
         break;
     }
     out.phase = branch;
     return true;
-}
-
-ContactSolution ContactSolver::solve(double vStar, ContactPhase currentPhase, double guess) const
-{
-    if (!std::isfinite(vStar))
-        vStar = 0.0;  // cannot happen from a finite string state; keeps the output finite regardless
-    if (a_ == 0.0) {
-        ContactSolution s;
-        s.relativeVelocity = vStar;
-        s.phase = phaseOf(vStar);
-        return s;
-    }
-    const ContactFolds& f = folds_;
-    if (!f.multipleRoots) {
-        // F(0) = 0 and F(v) >= v for v >= 0, so the root lies between 0 and v*.
-        ContactSolution s = newtonInBracket(vStar, std::min(0.0, vStar), std::max(0.0, vStar), guess);
-        s.phase = phaseOf(s.relativeVelocity);
-        return s;
-    }
-    const bool stickRoot = std::fabs(vStar) <= f.stickLimit;
-    const bool slipUpRoot = vStar >= f.slipLimit;
-    const bool slipDownRoot = vStar <= -f.slipLimit;
-    ContactPhase phase;
-    switch (currentPhase) {
-    case ContactPhase::Stick:
-        phase = stickRoot ? ContactPhase::Stick
-                          : (vStar > 0.0 ? ContactPhase::SlipPositive : ContactPhase::SlipNegative);
-        break;
-    case ContactPhase::SlipPositive:
-        phase = slipUpRoot ? ContactPhase::SlipPositive
-                           : (stickRoot ? ContactPhase::Stick : ContactPhase::SlipNegative);
-        break;
-    default:
-        phase = slipDownRoot ? ContactPhase::SlipNegative
-                             : (stickRoot ? ContactPhase::Stick : ContactPhase::SlipPositive);
-        break;
-    }
-    if (phase != currentPhase) {
-        // The branch the guess was on has no root any more: seed from the new branch instead.
-        if (phase == ContactPhase::Stick)
-            guess = vStar / slope(0.0);
-        else
-            guess = vStar - a_ * friction_.constants().muC * (vStar > 0.0 ? 1.0 : -1.0);
-    }
-    ContactSolution s;
-    solveOnBranch(vStar, phase, guess, s);
-    return s;
-}
-
-ContactSolution ContactSolver::newtonInBracket(double vStar, double lo, double hi, double guess) const
-{
-    // Halley's method (cubic convergence; phi'' costs no extra transcendental call) safeguarded by the
-    // bracket. Invariant: g(lo) <= 0 <= g(hi), g(v) = v + a phi(v) - v* increasing on [lo, hi].
-    // A step that would leave the bracket falls back to Newton, then to bisection.
-    ContactSolution s;
-    double v = std::isfinite(guess) ? std::clamp(guess, lo, hi) : 0.5 * (lo + hi);
-    const double tol = settings_.stepTolerance;
-    int iteration = 0;
-    for (;;) {
-        ++iteration;
-        const FrictionValueWithCurvature fv = friction_.evaluateWithCurvature(v);
-        const double g = v + a_ * fv.phi - vStar;
-        const double gSlope = 1.0 + a_ * fv.slope;
-        s.slope = gSlope;
-        if (g == 0.0)
-            break;
-        if (g < 0.0)
-            lo = v;
-        else
-            hi = v;
-        // Halley's step is Newton's step n divided by (1 - n g'' / 2g'). Take the correction only
-        // while it is modest: near a fold g' -> 0 and the corrected step shrinks towards zero, which
-        // would read as convergence; there the plain Newton step overshoots and bisection takes over.
-        const double newton = g / gSlope;
-        const double correction = newton * a_ * fv.curvature / (2.0 * gSlope);
-        double next = std::fabs(correction) < 0.5 ? v - newton / (1.0 - correction) : v - newton;
-        if (!(gSlope > 0.0) || !(next > lo && next < hi)) {
-            next = 0.5 * (lo + hi);
-            s.bisected = true;
-        }
-        const bool converged = std::fabs(next - v) <= tol || hi - lo <= tol;
-        v = next;
-        if (converged)
-            break;
-        if (iteration >= settings_.maxIterations) {
-            s.capped = true;
-            break;
-        }
-    }
-    s.relativeVelocity = v;
-    s.phi = (vStar - v) / a_;
-    s.iterations = static_cast<std::uint8_t>(iteration);
-    return s;
 }
 
 } // namespace arco

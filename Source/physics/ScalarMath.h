@@ -22,6 +22,10 @@
 #include <cmath>
 #include <cstdint>
 
+#if defined(__SSE4_1__)
+#include <immintrin.h>
+#endif
+
 namespace arco::scalar_math {
 
 namespace detail {
@@ -54,6 +58,36 @@ inline double productError(double a, double b, double p) noexcept
 #endif
 }
 
+// Branch-free selection.  GCC turns chains of `c ? a : b` on doubles into jumps, which mispredict
+// when the argument wanders between atan's reduction ranges.  On x86 the selection is written with
+// intrinsics on the low lane of an SSE register instead: AVX-512 compare-into-mask and masked moves
+// (1 cycle each) where available, else SSE4.1 compare + blendv (any -march from x86-64-v2 up).
+// Elsewhere plain ternaries (which e.g. AArch64 compilers turn into fcsel anyway).
+#if defined(__SSE4_1__)
+using Lane = __m128d;
+inline Lane lane(double x) noexcept { return _mm_set_sd(x); }
+inline double value(Lane v) noexcept { return _mm_cvtsd_f64(v); }
+// min(a, limit), returning a when a is NaN (minsd returns its second operand on NaN).
+inline Lane minKeepNaN(Lane a, Lane limit) noexcept { return _mm_min_sd(limit, a); }
+#if defined(__AVX512F__)
+using Mask = __mmask8;
+inline Mask greaterThan(Lane a, Lane b) noexcept { return _mm_cmp_sd_mask(a, b, _CMP_GT_OQ); }
+inline Lane choose(Mask m, Lane ifTrue, Lane ifFalse) noexcept { return _mm_mask_mov_pd(ifFalse, m, ifTrue); }
+#else
+using Mask = __m128d;
+inline Mask greaterThan(Lane a, Lane b) noexcept { return _mm_cmpgt_sd(a, b); }
+inline Lane choose(Mask m, Lane ifTrue, Lane ifFalse) noexcept { return _mm_blendv_pd(ifFalse, ifTrue, m); }
+#endif
+#else
+using Lane = double;
+using Mask = bool;
+inline Lane lane(double x) noexcept { return x; }
+inline double value(Lane v) noexcept { return v; }
+inline Lane minKeepNaN(Lane a, Lane limit) noexcept { return limit < a ? limit : a; }
+inline Mask greaterThan(Lane a, Lane b) noexcept { return a > b; }
+inline Lane choose(Mask m, Lane ifTrue, Lane ifFalse) noexcept { return m ? ifTrue : ifFalse; }
+#endif
+
 // 2^-k as a double, for -1022 <= k <= 1022, built directly from the exponent field.
 inline double powerOfTwoNegative(std::int64_t k) noexcept
 {
@@ -76,10 +110,13 @@ inline constexpr double kExpQ9 = 0x1.af69fcc30b7f8p-26;
 inline constexpr double kExpQ10 = 0x1.1999beacd12efp-29;
 
 inline constexpr double kLog2e = 0x1.71547652b82fep+0;
-// ln2 = kLn2Hi + kLn2Lo with kLn2Hi carrying 42 significant bits, so k * kLn2Hi is exact for
-// |k| < 2^11 and x - k * kLn2Hi is exact (Sterbenz-like) without needing an FMA.
-inline constexpr double kLn2Hi = 0x1.62e42fefa3800p-1;
-inline constexpr double kLn2Lo = 0x1.ef35793c76730p-45;
+// ln2 split two ways.  With FMA: the nearest double plus the remainder, and fma(k, kLn2Hi, -x) is
+// exact.  Without: a 42-bit head, so that k * kLn2Hi42 is exact for |k| < 2^11 and the
+// subtraction x - k * kLn2Hi42 is exact too (|result| <= ln2/2 is small compared with x).
+inline constexpr double kLn2Hi = 0x1.62e42fefa39efp-1;
+inline constexpr double kLn2Lo = 0x1.abc9e3b39803fp-56;
+inline constexpr double kLn2Hi42 = 0x1.62e42fefa3800p-1;
+inline constexpr double kLn2Lo42 = 0x1.ef35793c76730p-45;
 // Adding 1.5 * 2^52 rounds a double of magnitude < 2^51 to the nearest integer, which then sits in
 // the low mantissa bits of the sum.
 inline constexpr double kRoundShifter = 0x1.8p52;
@@ -91,10 +128,23 @@ struct ExpParts {
     double kd;      // k as a double
 };
 
-// Splits e^{-x} = 2^-k e^{s + cs} with s + cs = k ln2 - x to ~2^-100 and |s| <= ln2/2, then
-// evaluates e^{s + cs} as head + tail, where head carries the large terms 1 + s + s^2/2 and tail
-// collects their exact rounding errors plus the (small, < 0.0075) rest of the series, so that the
-// only sizeable rounding left is the caller's final one.  Requires |x| < 1024 (callers clamp).
+// (head + tail) * scale with a single rounding, for a power of two scale that keeps the result
+// normal.  With FMA the product head * scale overlaps the tail's evaluation; without it, the sum is
+// rounded first (tail * scale alone could be subnormal and lose bits).
+inline double scaledSum(double head, double tail, double scale) noexcept
+{
+#if defined(__FMA__)
+    return std::fma(tail, scale, head * scale);
+#else
+    return (head + tail) * scale;
+#endif
+}
+
+// Splits e^{-x} = 2^-k e^{s + c} with s + c = k ln2 - x to ~2^-100, s exactly representable,
+// |s| <= ln2/2 and |c| < 2.4e-14, then evaluates e^{s + c} as head + tail: head = 1 + s + s^2/2
+// rounded, tail = the exact rounding errors of head, the (small, < 0.0075) rest of the series and
+// the first-order effect of c.  The only sizeable rounding left is the caller's final one.
+// Requires |x| < 1024 (callers clamp).
 inline ExpParts expNegativeParts(double x) noexcept
 {
     const double t = madd(x, kLog2e, kRoundShifter);
@@ -103,12 +153,18 @@ inline ExpParts expNegativeParts(double x) noexcept
     const std::uint64_t kShifted = std::bit_cast<std::uint64_t>(t) << 52;
     const double scale = std::bit_cast<double>((std::uint64_t{1023} << 52) - kShifted);
 
-    const double sHi = kd * kLn2Hi - x;                  // exact (also if contracted to an FMA)
-    const double sLo = kd * kLn2Lo;                      // |sLo| < 2e-10, its rounding is irrelevant
-    const double s = sHi + sLo;                          // |s| <= ln2/2 (+ a few ulps)
-    const double cs = (sHi - s) + sLo;                   // the rounding error of s (Fast2Sum)
+#if defined(__FMA__)
+    // k ln2_hi - x is a multiple of min(ulp(x), 2^-53) below ln2/2 in magnitude: representable.
+    const double s = std::fma(kd, kLn2Hi, -x);
+    const double c = kd * kLn2Lo;                        // the rest of k ln2, |c| < 2.4e-14
+#else
+    const double sHi = kd * kLn2Hi42 - x;                // exact (see kLn2Hi42)
+    const double sLo = kd * kLn2Lo42;                    // |sLo| < 2e-10
+    const double s = sHi + sLo;
+    const double c = (sHi - s) + sLo;                    // s's rounding error (Fast2Sum)
+#endif
 
-    // 1 + s + s^2/2 as head + (exact corrections).
+    // 1 + s + s^2/2 = head + headError + oneSError + s2Error / 2, exactly.
     const double s2 = s * s;
 #if defined(__FMA__)
     const double s2Error = std::fma(s, s, -s2);
@@ -132,11 +188,14 @@ inline ExpParts expNegativeParts(double x) noexcept
     const double a4 = madd(kExpQ10, s, kExpQ9);
     const double low = madd(s2, a1, a0);                       // q1..q4
     const double high = madd(s4, a4, madd(s2, a3, a2));        // q5..q10
+    const double poly = madd(s7, high, s3 * low);
 
-    // e^{s + cs} = e^s (1 + cs) + O(cs^2), and e^s ~= head to ~s^3/6 (cs is half an ulp of s).
-    const double errors = (headError + oneSError) + madd(0.5, s2Error, cs * head);
-    const double tail = madd(s7, high, madd(s3, low, errors));
-    return {scale, head, tail, kd};
+    // e^{s + c} = e^s + c e^s + O(c^2), and c e^s = c + c s (1 + s/2 + s^2/6 + s^3/24) to < 1e-18.
+    // These small terms are summed in a shallow tree that is ready when the polynomial is (the
+    // latency-critical path is x -> k -> s -> s^2 -> s^4 -> high -> poly -> result).
+    const double cExpS = (c * s) * madd(s2, madd(s, 1.0 / 24.0, 1.0 / 6.0), madd(s, 0.5, 1.0));
+    const double errors = (headError + (oneSError + c)) + madd(0.5, s2Error, cExpS);
+    return {scale, head, poly + errors, kd};
 }
 
 // Arguments outside the fast range (|x| >= 708, or NaN).
@@ -164,13 +223,11 @@ inline double expNegativeWide(double x) noexcept
         // else k == 1022 and head >= 1: normal result, head * 2^-1022 is exact below.
     }
     if (k >= -1022) {
-        return madd(p.tail, p.scale, p.head * p.scale);
+        return scaledSum(p.head, p.tail, p.scale);
     }
     // e^{|x|} near or past the overflow threshold: scale in two exact halves, overflow to +inf.
     const std::int64_t k1 = k / 2;
-    const double scale1 = powerOfTwoNegative(k1);
-    const double scale2 = powerOfTwoNegative(k - k1);
-    return madd(p.tail * scale1, scale2, (p.head * scale1) * scale2);
+    return ((p.head + p.tail) * powerOfTwoNegative(k1)) * powerOfTwoNegative(k - k1);
 }
 
 // ---- atan on the reduced interval -------------------------------------------------------------
@@ -214,7 +271,7 @@ inline double expNegative(double x) noexcept
     if (std::fabs(x) < 708.0) [[likely]] {
         const detail::ExpParts p = detail::expNegativeParts(x);
         // 2^-k (head + tail): the scaling is exact, so this is the only rounding after the tail sum.
-        return detail::madd(p.tail, p.scale, p.head * p.scale);
+        return detail::scaledSum(p.head, p.tail, p.scale);
     }
     return detail::expNegativeWide(x);
 }
@@ -235,17 +292,21 @@ inline double expNegative(double x) noexcept
 inline double atan(double x) noexcept
 {
     using namespace detail;
-    const double absX = std::fabs(x);
-    const double a = absX > kAtanClamp ? kAtanClamp : absX;   // NaN stays NaN (std::fmin would not)
-
-    const bool above0 = a > kTanPi12;
-    const bool above1 = a > 1.0;
-    const bool above2 = a > kTan5Pi12;
-    const double p = above2 ? 0.0 : 1.0;
-    const double qHi = above2 ? 1.0 : (above1 ? kSqrt3Hi : (above0 ? kInvSqrt3Hi : 0.0));
-    const double qLo = above2 ? 0.0 : (above1 ? kSqrt3Lo : (above0 ? kInvSqrt3Lo : 0.0));
-    const double cHi = above2 ? kPiOver2Hi : (above1 ? kPiOver3Hi : (above0 ? kPiOver6Hi : 0.0));
-    const double cLo = above2 ? kPiOver2Lo : (above1 ? kPiOver3Lo : (above0 ? kPiOver6Lo : 0.0));
+    // NaN stays NaN through the clamp (std::fmin would not), then takes the first range.
+    const Lane aLane = minKeepNaN(lane(std::fabs(x)), lane(kAtanClamp));
+    const double a = value(aLane);
+    const Mask above0 = greaterThan(aLane, lane(kTanPi12));
+    const Mask above1 = greaterThan(aLane, lane(1.0));
+    const Mask above2 = greaterThan(aLane, lane(kTan5Pi12));
+    const auto pick = [&](double range0, double range1, double range2, double range3) {
+        return value(choose(above2, lane(range3),
+                            choose(above1, lane(range2), choose(above0, lane(range1), lane(range0)))));
+    };
+    const double p = value(choose(above2, lane(0.0), lane(1.0)));
+    const double qHi = pick(0.0, kInvSqrt3Hi, kSqrt3Hi, 1.0);
+    const double qLo = pick(0.0, kInvSqrt3Lo, kSqrt3Lo, 0.0);
+    const double cHi = pick(0.0, kPiOver6Hi, kPiOver3Hi, kPiOver2Hi);
+    const double cLo = pick(0.0, kPiOver6Lo, kPiOver3Lo, kPiOver2Lo);
 
     // Numerator n = p a - q = nHi - qLo with nHi exact: in each range a and qHi are close enough
     // (or one of them is 0) that the difference is representable.
