@@ -1,6 +1,7 @@
 #include "analysis/Validation.h"
 
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <string>
 
@@ -13,10 +14,14 @@ namespace arco {
 
 namespace {
 
-std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0)
+// printf into a string; the attribute lets the compiler check every format against its arguments.
+__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...)
 {
-    char buffer[512];
-    std::snprintf(buffer, sizeof buffer, fmt, a, b, c, d);
+    char buffer[768];
+    va_list args;
+    va_start(args, fmt);
+    std::vsnprintf(buffer, sizeof buffer, fmt, args);
+    va_end(args);
     return buffer;
 }
 
@@ -141,7 +146,7 @@ ResultTable runValidation(const ValidationProtocol& p, const ProgressCallback& p
             }
         rows.push_back({"explicit.max_stick_fraction", "largest eta of the explicit contact over a force sweep", "",
                         std::monostate{}, best,
-                        format("paper: no stick phase forms at any force; %d forces 0.05-4 N at 0.30 m/s on A, largest "
+                        format("paper: no stick phase forms at any force; %g forces 0.05-4 N at 0.30 m/s on A, largest "
                                "eta at %.3g N",
                                static_cast<double>(p.explicitForces), bestForce)});
     }
