@@ -9,6 +9,7 @@ file(GLOB_RECURSE ARCO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 list(FILTER ARCO_CLI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(arco_cli STATIC ${ARCO_CLI_SOURCES})
 target_include_directories(arco_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(arco_cli PRIVATE ARCO_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/Resources")
 target_link_libraries(arco_cli PUBLIC arco_engine PkgConfig::SNDFILE CLI11::CLI11 nlohmann_json::nlohmann_json PNG::PNG)
 
 find_package(Threads REQUIRED)

@@ -15,6 +15,8 @@ int main(int argc, char** argv)
     app.set_help_all_flag("--help-all", "Show help for every command");
     int exitCode = 0;
     arco::cli::registerSimulate(app, exitCode);
+    arco::cli::registerMap(app, exitCode);
+    arco::cli::registerEpisode(app, exitCode);
     arco::cli::registerReproduce(app, exitCode);
     arco::cli::registerBench(app, exitCode);
     try {

@@ -24,11 +24,13 @@ namespace sm = arco::scalar_math;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// What the tests assert; the measured values (see the INFO lines) are about 0.5 (the best any
-// double function can do is 0.5: the correctly rounded result).
-constexpr double kMaxUlpExp = 0.6;
-constexpr double kMaxUlpAtan = 0.6;
-constexpr double kMaxUlpSubnormal = 1.0;   // expNegative for x in (708.4, 745.1): subnormal results
+// What the tests assert, a little above what was measured (see the INFO lines; 0.5 is the floor,
+// the correctly rounded result): expNegative 0.527, atan 0.595, subnormal exp results 0.512 of the
+// subnormal spacing, over the builds -march=native / x86-64(-v2), -O0..-O3, with and without
+// FMA contraction.
+constexpr double kMaxUlpExp = 0.55;
+constexpr double kMaxUlpAtan = 0.62;
+constexpr double kMaxUlpSubnormal = 0.55;   // expNegative for x in (708.4, 745.1): subnormal results
 
 bool haveExtendedLongDouble()
 {
@@ -315,4 +317,36 @@ TEST_CASE("atan: reduction boundaries, the clamp, and huge arguments", "[scalar_
     CHECK(ours.notFinite == 0);
     CHECK(asymmetric == 0);
     CHECK(ours.maxUlp <= kMaxUlpAtan);
+}
+
+// ---- The shorter-latency variants the friction law uses ----------------------------------------
+
+TEST_CASE("expNegativeFast: within 2 ulp over [1e-12, 700] and on the friction law's range", "[scalar_math][exp]")
+{
+    ErrorStats stats;
+    for (double x : logUniform(1e-12, 700.0, 1000000, 11))
+        stats.add(x, sm::expNegativeFast(x), expNegativeRef(x));
+    for (double x : uniform(0.0, 40.0, 500000, 12))
+        stats.add(x, sm::expNegativeFast(x), expNegativeRef(x));
+    INFO("expNegativeFast: max " << stats.maxUlp << " ulp at x = " << stats.worstX);
+    CHECK(stats.notFinite == 0);
+    CHECK(stats.maxUlp <= 2.0);
+    CHECK(sm::expNegativeFast(0.0) == 1.0);
+    CHECK(sm::expNegativeFast(800.0) == 0.0);  // past the fast range it defers to expNegative
+}
+
+TEST_CASE("atanFast: within 3 ulp over +-[1e-12, 1e12], odd, and +-pi/2 at infinity", "[scalar_math][atan]")
+{
+    ErrorStats stats;
+    for (double x : logUniform(1e-12, 1e12, 1000000, 13)) {
+        stats.add(x, sm::atanFast(x), atanRef(x));
+        REQUIRE(bits(sm::atanFast(-x)) == bits(-sm::atanFast(x)));
+    }
+    for (double x : uniform(-12.0, 12.0, 500000, 14))  // x = v / v_eps on the stick branch
+        stats.add(x, sm::atanFast(x), atanRef(x));
+    INFO("atanFast: max " << stats.maxUlp << " ulp at x = " << stats.worstX);
+    CHECK(stats.notFinite == 0);
+    CHECK(stats.maxUlp <= 3.0);
+    CHECK(sm::atanFast(0.0) == 0.0);
+    CHECK(sm::atanFast(kInf) == Approx(std::acos(-1.0) / 2).epsilon(1e-16));
 }

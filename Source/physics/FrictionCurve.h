@@ -44,12 +44,12 @@ public:
     FrictionValue evaluate(double v) const
     {
         const double speed = std::fabs(v);
-        const double e1 = scalar_math::expNegative(speed * invV1_);
-        const double e2 = scalar_math::expNegative(speed * invV2_);
+        const double e1 = scalar_math::expNegativeFast(speed * invV1_);
+        const double e2 = scalar_math::expNegativeFast(speed * invV2_);
         const double stribeck = a1_ * e1 + a2_ * e2 + c_.muC;                    // S(|v|)
         const double stribeckSlope = -(a1_ * invV1_ * e1 + a2_ * invV2_ * e2);   // dS/d|v|
         const double x = v * invVEps_;
-        const double shape = kTwoOverPi * scalar_math::atan(x);                 // A(v), odd
+        const double shape = kTwoOverPi * scalar_math::atanFast(x);                 // A(v), odd
         const double shapeSlope = kTwoOverPi * invVEps_ / (1.0 + x * x);        // A'(v), even
         // phi = S(|v|) A(v); d/dv S(|v|) = sign(v) S', and sign(v) A(v) = |A(v)|.
         return {stribeck * shape, stribeckSlope * std::fabs(shape) + stribeck * shapeSlope};
@@ -60,15 +60,15 @@ public:
     {
         const double speed = std::fabs(v);
         const double sign = v < 0.0 ? -1.0 : 1.0;
-        const double e1 = scalar_math::expNegative(speed * invV1_);
-        const double e2 = scalar_math::expNegative(speed * invV2_);
+        const double e1 = scalar_math::expNegativeFast(speed * invV1_);
+        const double e2 = scalar_math::expNegativeFast(speed * invV2_);
         const double t1 = a1_ * e1, t2 = a2_ * e2;
         const double stribeck = t1 + t2 + c_.muC;
         const double stribeckSlope = -(t1 * invV1_ + t2 * invV2_);
         const double stribeckCurvature = t1 * invV1_ * invV1_ + t2 * invV2_ * invV2_;
         const double x = v * invVEps_;
         const double q = 1.0 / (1.0 + x * x);
-        const double shape = kTwoOverPi * scalar_math::atan(x);
+        const double shape = kTwoOverPi * scalar_math::atanFast(x);
         const double shapeSlope = kTwoOverPi * invVEps_ * q;
         const double shapeCurvature = -2.0 * x * invVEps_ * shapeSlope * q;
         // phi = S(|v|) A(v): phi' = S'|A| + S A', phi'' = S'' A + 2 sign(v) S' A' + S A''.

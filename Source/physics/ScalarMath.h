@@ -3,13 +3,19 @@
 //   phi(v) = [a1 e^{-|v|/v1} + a2 e^{-|v|/v2} + mu_c] * (2/pi) atan(v/v_eps),
 // which is evaluated 1-3 times per audio sample inside the contact Newton solve.
 //
-// Why not std::exp / std::atan: they are out-of-line calls with special-case dispatch (glibc's atan
-// also has multi-stage fallbacks) and cannot be overlapped with the surrounding arithmetic.  These
-// are a few dozen straight-line flops each, with no tables, no errno, no heap and one rarely-taken
-// branch (expNegative, for arguments past the normal range).  They are NOT fast-math approximations:
-// measured against a long double reference (Tests/test_scalar_math.cpp) both stay within about half
-// an ulp of the correctly rounded value, i.e. they return the correctly rounded double for almost all
-// arguments and the neighbouring double otherwise.
+// What they are: a few dozen straight-line flops each, no tables, no errno, no heap, branch-free
+// except for one well-predicted branch in expNegative (arguments past the normal range).  They are
+// NOT fast-math approximations: against a long double reference (Tests/test_scalar_math.cpp) the
+// measured maximum errors are 0.527 ulp (expNegative) and 0.595 ulp (atan), i.e. the correctly
+// rounded double for >99.9% of arguments and the neighbouring double otherwise.
+//
+// What they are not: faster than glibc in every setting.  Measured on the AMD EPYC (Zen 5) build
+// machine, g++ 12 -O3 -march=native, glibc's FMA code paths (table-driven exp, multi-stage atan):
+//   latency   expNegative ~11.6 ns vs std::exp ~9.8 ns; atan ~16.8 ns vs std::atan 13.9-21.4 ns
+//   throughput expNegative ~4.8 ns vs ~3.0 ns;          atan ~6.4 ns vs ~8.2-8.4 ns
+// Without a table, full precision needs a degree-12 polynomial for e^s on |s| <= ln2/2 plus exact
+// error terms (~50 instructions against glibc's ~25), so the gain is in atan over |x| <= ~4, in
+// determinism (no libm version dependence) and in not calling out; benchmark before adopting.
 //
 // Exactness arguments rely on IEEE double arithmetic in round-to-nearest.  They hold with or without
 // FMA hardware and with or without -ffp-contract: every step that must be exact is exact either way,
@@ -69,6 +75,15 @@ inline Lane lane(double x) noexcept { return _mm_set_sd(x); }
 inline double value(Lane v) noexcept { return _mm_cvtsd_f64(v); }
 // min(a, limit), returning a when a is NaN (minsd returns its second operand on NaN).
 inline Lane minKeepNaN(Lane a, Lane limit) noexcept { return _mm_min_sd(limit, a); }
+inline Lane laneSub(Lane a, Lane b) noexcept { return _mm_sub_sd(a, b); }
+inline Lane laneMadd(Lane a, Lane b, Lane c) noexcept
+{
+#if defined(__FMA__)
+    return _mm_fmadd_sd(a, b, c);
+#else
+    return _mm_add_sd(_mm_mul_sd(a, b), c);
+#endif
+}
 #if defined(__AVX512F__)
 using Mask = __mmask8;
 inline Mask greaterThan(Lane a, Lane b) noexcept { return _mm_cmp_sd_mask(a, b, _CMP_GT_OQ); }
@@ -84,6 +99,8 @@ using Mask = bool;
 inline Lane lane(double x) noexcept { return x; }
 inline double value(Lane v) noexcept { return v; }
 inline Lane minKeepNaN(Lane a, Lane limit) noexcept { return limit < a ? limit : a; }
+inline Lane laneSub(Lane a, Lane b) noexcept { return a - b; }
+inline Lane laneMadd(Lane a, Lane b, Lane c) noexcept { return madd(a, b, c); }
 inline Mask greaterThan(Lane a, Lane b) noexcept { return a > b; }
 inline Lane choose(Mask m, Lane ifTrue, Lane ifFalse) noexcept { return m ? ifTrue : ifFalse; }
 #endif
@@ -147,8 +164,15 @@ inline double scaledSum(double head, double tail, double scale) noexcept
 // Requires |x| < 1024 (callers clamp).
 inline ExpParts expNegativeParts(double x) noexcept
 {
+#if defined(__SSE4_1__)
+    // k = round(x log2e) by roundsd: 3 cycles after the product, vs ~7 for the shifter trick.
+    const double kd = _mm_cvtsd_f64(
+        _mm_round_sd(_mm_setzero_pd(), _mm_set_sd(x * kLog2e), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+    const double t = kd + kRoundShifter;                 // exact: k in the low mantissa bits
+#else
     const double t = madd(x, kLog2e, kRoundShifter);
     const double kd = t - kRoundShifter;                 // k = round(x / ln2), exactly
+#endif
     // 2^-k from the low bits of t: bits(t) = bits(shifter) + k, and bits(shifter) << 52 == 0.
     const std::uint64_t kShifted = std::bit_cast<std::uint64_t>(t) << 52;
     const double scale = std::bit_cast<double>((std::uint64_t{1023} << 52) - kShifted);
@@ -194,7 +218,7 @@ inline ExpParts expNegativeParts(double x) noexcept
     // These small terms are summed in a shallow tree that is ready when the polynomial is (the
     // latency-critical path is x -> k -> s -> s^2 -> s^4 -> high -> poly -> result).
     const double cExpS = (c * s) * madd(s2, madd(s, 1.0 / 24.0, 1.0 / 6.0), madd(s, 0.5, 1.0));
-    const double errors = (headError + (oneSError + c)) + madd(0.5, s2Error, cExpS);
+    const double errors = headError + (madd(0.5, s2Error, oneSError + c) + cExpS);
     return {scale, head, poly + errors, kd};
 }
 
@@ -262,10 +286,11 @@ inline constexpr double kAtanClamp = 0x1p60;
 } // namespace detail
 
 // e^{-x}, for x >= 0 (the intended domain; any double is accepted: negative x gives e^{|x|}, which
-// overflows to +inf below -709.78, and NaN gives NaN).  Error within ~0.55 ulp of e^{-x} over the
-// normal range.  For x > 708.4 the result is subnormal and is still correctly rounded from a
-// 2^-60-accurate value (so within 1 ulp of the subnormal grid); beyond x ~ 745.13 it is +0.  Never
-// NaN or Inf for finite x >= 0.  No errno, no FE_* flags beyond those of ordinary arithmetic.
+// overflows to +inf below -709.78, and NaN gives NaN).  Measured error <= 0.527 ulp over the normal
+// range.  For x > 708.4 the result is subnormal and is rounded once, to the subnormal grid, from a
+// 2^-60-accurate value (measured <= 0.512 of the subnormal spacing); beyond x ~ 745.13 it is +0.
+// Subnormals are not flushed.  Never NaN or Inf for finite x >= 0.  No errno; no floating-point
+// exception flags beyond those of the ordinary arithmetic (inexact, and underflow for tiny results).
 inline double expNegative(double x) noexcept
 {
     if (std::fabs(x) < 708.0) [[likely]] {
@@ -277,7 +302,7 @@ inline double expNegative(double x) noexcept
 }
 
 // atan(x) for every double: odd (atan(-x) == -atan(x) bit for bit, including -0), +-inf -> +-pi/2
-// (the double nearest pi/2), NaN -> NaN.  Error within ~0.55 ulp.
+// (the double nearest pi/2), NaN -> NaN.  Measured error <= 0.595 ulp.
 //
 // With a = |x|, atan(a) = c + atan(u), u = (a - tan c)/(1 + a tan c), on four ranges:
 //   a <= 2-sqrt3:           c = 0      (u = a)
@@ -298,9 +323,11 @@ inline double atan(double x) noexcept
     const Mask above0 = greaterThan(aLane, lane(kTanPi12));
     const Mask above1 = greaterThan(aLane, lane(1.0));
     const Mask above2 = greaterThan(aLane, lane(kTan5Pi12));
+    const auto pickLane = [&](Lane range0, Lane range1, Lane range2, Lane range3) {
+        return value(choose(above2, range3, choose(above1, range2, choose(above0, range1, range0))));
+    };
     const auto pick = [&](double range0, double range1, double range2, double range3) {
-        return value(choose(above2, lane(range3),
-                            choose(above1, lane(range2), choose(above0, lane(range1), lane(range0)))));
+        return pickLane(lane(range0), lane(range1), lane(range2), lane(range3));
     };
     const double p = value(choose(above2, lane(0.0), lane(1.0)));
     const double qHi = pick(0.0, kInvSqrt3Hi, kSqrt3Hi, 1.0);
@@ -308,19 +335,21 @@ inline double atan(double x) noexcept
     const double cHi = pick(0.0, kPiOver6Hi, kPiOver3Hi, kPiOver2Hi);
     const double cLo = pick(0.0, kPiOver6Lo, kPiOver3Lo, kPiOver2Lo);
 
-    // Numerator n = p a - q = nHi - qLo with nHi exact: in each range a and qHi are close enough
-    // (or one of them is 0) that the difference is representable.
-    const double nHi = p * a - qHi;
-    // Denominator d = q a + p = dHi + dLo.  p - dHi is exact (dHi lies in [1, 8) when p = 1 and is
-    // a when p = 0), so dLo below is dHi's rounding error up to the tiny qLo a term.  The FMA and
-    // the split variants are kept apart so that contraction (-ffp-contract=fast) cannot fuse a
-    // product whose rounding error is being added back separately.
+    // Numerator n = p a - q = nHi - qLo.  nHi is exact: in each range a and qHi are close enough
+    // (or one of them is 0) that a - qHi is representable.  Denominator d = q a + p = dHi + dLo.
+    // Both are computed for every range while the compares run (in the SSE lane, so no moves are
+    // needed) and only then selected, which keeps the selection off the path into the division.
+    const double nHi = pickLane(aLane, laneSub(aLane, lane(kInvSqrt3Hi)), laneSub(aLane, lane(kSqrt3Hi)),
+                                lane(-1.0));
+    const double dHi = pickLane(lane(1.0), laneMadd(lane(kInvSqrt3Hi), aLane, lane(1.0)),
+                                laneMadd(lane(kSqrt3Hi), aLane, lane(1.0)), aLane);   // = fl(qHi a + p)
+    // dHi's rounding error: p - dHi is exact (dHi lies in [1, 8) when p = 1 and is a when p = 0).
+    // The FMA and the split variants are kept apart so that contraction (-ffp-contract=fast) cannot
+    // fuse a product whose rounding error is being added back separately.
 #if defined(__FMA__)
-    const double dHi = std::fma(qHi, a, p);
     const double dLo = std::fma(qHi, a, p - dHi) + qLo * a;
 #else
     const double qa = qHi * a;
-    const double dHi = qa + p;
     const double dLo = (((p - dHi) + qa) + productError(qHi, a, qa)) + qLo * a;
 #endif
 
@@ -333,26 +362,81 @@ inline double atan(double x) noexcept
     const double product = uHi * dHi;
     const double remainder = (nHi - product) - productError(uHi, dHi, product);
 #endif
-    // u = uHi + uLo with uLo = (n - uHi d) / d to first order.
-    const double uLo = (remainder - qLo - uHi * dLo) * inv;
+    // u = uHi + uLo with uLo = (n - uHi d) / d = (remainder - qLo - uHi dLo) / d to first order.
+    // atan(uHi + uLo) = atan(uHi) + uLo / (1 + uHi^2) + O(uLo^2); the 1/(1 + uHi^2) factor is left
+    // out: uLo uHi^2 < 2.1e-18 is below 0.04 ulp of any result of these ranges (measured: max error
+    // 0.595 ulp without the factor, 0.553 with it, which costs ~4 cycles of latency).
+    const double uLo = (remainder - madd(uHi, dLo, qLo)) * inv;
 
+    // atan(uHi) = uHi + uHi z P(z), Estrin, arranged so that the low terms and the small tail are
+    // folded in while the high terms are still being evaluated.
     const double z = uHi * uHi;
     const double z2 = z * z;
     const double z4 = z2 * z2;
+    const double u3 = uHi * z;
+    const double u7 = u3 * z4;
     const double b0 = madd(kAtanP1, z, kAtanP0);
     const double b1 = madd(kAtanP3, z, kAtanP2);
     const double b2 = madd(kAtanP5, z, kAtanP4);
     const double b3 = madd(kAtanP7, z, kAtanP6);
-    const double poly = madd(z4, madd(z4, kAtanP8, madd(z2, b3, b2)), madd(z2, b1, b0));   // P(z)
-    const double u3 = uHi * z;
+    const double lowTerms = madd(z2, b1, b0);                                // P0..P3
+    const double highTerms = madd(z4, kAtanP8, madd(z2, b3, b2));            // P4..P8, over z^4
 
     // cHi + uHi exactly as sum + sumError (|cHi| >= |uHi| whenever cHi != 0).
     const double sum = cHi + uHi;
     const double sumError = (cHi - sum) + uHi;
-    // atan(uHi + uLo) = atan(uHi) + uLo / (1 + uHi^2) + O(uLo^2).
-    const double tail = (sumError + cLo) + madd(-z, uLo, uLo);
-    const double result = sum + madd(u3, poly, tail);
+    const double small = madd(u3, lowTerms, (sumError + cLo) + uLo);
+    const double result = sum + madd(u7, highTerms, small);
     return std::copysign(result, x);
+}
+
+// ---- Shorter-latency variants for the per-sample friction law ---------------------------------
+// Same reductions and minimax polynomials as above, without the hi/lo correction terms: a few
+// ulps instead of half an ulp, for a dependency chain about a third shorter. The contact solve runs
+// these inside its iteration, so their latency is the per-sample cost (Tests/test_scalar_math.cpp
+// bounds their error: exp within 2 ulp, atan within 3 ulp).
+
+// e^{-x} for 0 <= x < 708 (the friction law's arguments are |v| / v1 and |v| / v2).
+inline double expNegativeFast(double x) noexcept
+{
+    using namespace detail;
+    if (!(x < 708.0)) [[unlikely]]
+        return expNegative(x);
+    const double t = madd(x, kLog2e, kRoundShifter);
+    const double kd = t - kRoundShifter;
+    const std::uint64_t kShifted = std::bit_cast<std::uint64_t>(t) << 52;
+    const double scale = std::bit_cast<double>((std::uint64_t{1023} << 52) - kShifted);
+    const double s = madd(kd, kLn2Lo, kd * kLn2Hi - x);
+    const double s2 = s * s, s3 = s2 * s, s4 = s2 * s2, s7 = s3 * s4;
+    const double a0 = madd(kExpQ2, s, kExpQ1), a1 = madd(kExpQ4, s, kExpQ3), a2 = madd(kExpQ6, s, kExpQ5);
+    const double a3 = madd(kExpQ8, s, kExpQ7), a4 = madd(kExpQ10, s, kExpQ9);
+    const double low = madd(s2, a1, a0);
+    const double high = madd(s4, a4, madd(s2, a3, a2));
+    const double expm1 = madd(s7, high, madd(s3, low, madd(0.5, s2, s)));  // e^s - 1
+    return madd(expm1, scale, scale);
+}
+
+// atan(x) for every finite x (odd; +-inf -> +-pi/2).
+inline double atanFast(double x) noexcept
+{
+    using namespace detail;
+    const Lane aLane = minKeepNaN(lane(std::fabs(x)), lane(kAtanClamp));
+    const double a = value(aLane);
+    const Mask above0 = greaterThan(aLane, lane(kTanPi12));
+    const Mask above1 = greaterThan(aLane, lane(1.0));
+    const Mask above2 = greaterThan(aLane, lane(kTan5Pi12));
+    const auto pick = [&](double range0, double range1, double range2, double range3) {
+        return value(choose(above2, lane(range3), choose(above1, lane(range2), choose(above0, lane(range1), lane(range0)))));
+    };
+    const double p = value(choose(above2, lane(0.0), lane(1.0)));
+    const double q = pick(0.0, kInvSqrt3Hi, kSqrt3Hi, 1.0);
+    const double c = pick(0.0, kPiOver6Hi, kPiOver3Hi, kPiOver2Hi);
+    const double u = madd(p, a, -q) / madd(q, a, p);
+    const double z = u * u, z2 = z * z, z4 = z2 * z2;
+    const double b0 = madd(kAtanP1, z, kAtanP0), b1 = madd(kAtanP3, z, kAtanP2);
+    const double b2 = madd(kAtanP5, z, kAtanP4), b3 = madd(kAtanP7, z, kAtanP6);
+    const double poly = madd(z4, madd(z4, kAtanP8, madd(z2, b3, b2)), madd(z2, b1, b0));
+    return std::copysign(c + madd(u * z, poly, u), x);
 }
 
 } // namespace arco::scalar_math

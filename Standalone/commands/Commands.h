@@ -11,5 +11,7 @@ namespace arco::cli {
 void registerSimulate(CLI::App& app, int& exitCode);
 void registerReproduce(CLI::App& app, int& exitCode);
 void registerBench(CLI::App& app, int& exitCode);
+void registerMap(CLI::App& app, int& exitCode);
+void registerEpisode(CLI::App& app, int& exitCode);
 
 } // namespace arco::cli

@@ -1,0 +1,53 @@
+#pragma once
+// The map lookup, the paper's teacher: step toward the nearest (F_frog, v_b) pair that the map
+// classifies Helmholtz at the current stroke position. The map is tabulated in contact force, so at
+// stroke position s its cells sit at F_frog = F_N / alpha(s): the contact-force map rescaled.
+//
+// "Nearest" is measured in control steps: each axis is divided by its rate limit, so the target is
+// the Helmholtz pair the rate-limited loop can reach soonest (Euclidean in those units). Pairs
+// outside the string's command box are not candidates. With no candidate the commands are held.
+
+#include <vector>
+
+#include "control/BowController.h"
+#include "control/PlayabilityMap.h"
+
+namespace arco {
+
+class MapLookupController final : public BowController {
+public:
+    explicit MapLookupController(const PlayabilityMap& map);
+
+    ControlIncrement decide(const ControlFeatures& features, const ControlContext& context) override;
+
+    // The target the lookup would step towards from (frogForce, bowSpeed) at stroke position s;
+    // false when no Helmholtz pair lies in the box.
+    bool target(double strokePosition, double frogForce, double bowSpeed, const ControlSettings& settings,
+                const CommandBox& box, double& targetFrogForce, double& targetBowSpeed) const;
+
+private:
+    struct Pair {
+        double contactForce;
+        double bowSpeed;
+    };
+    std::vector<Pair> helmholtz_;  // built once; decide() only reads it
+};
+
+// The paper's "inputs frozen" ablation: the wrapped controller sees chosen features pinned at
+// nominal values instead of the measured ones.
+class FrozenInputsController final : public BowController {
+public:
+    FrozenInputsController(BowController& inner, std::array<bool, kFeatureCount> frozen, ControlFeatures nominal);
+    void reset() override { inner_.reset(); }
+    ControlIncrement decide(const ControlFeatures& features, const ControlContext& context) override;
+
+    // The paper's choice: the string-state inputs r, eta, Delta f and Delta A frozen.
+    static std::array<bool, kFeatureCount> stringStateInputs();
+
+private:
+    BowController& inner_;
+    std::array<bool, kFeatureCount> frozen_;
+    ControlFeatures nominal_;
+};
+
+} // namespace arco

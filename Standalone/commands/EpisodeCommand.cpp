@@ -1,0 +1,126 @@
+// arco episode: one bow stroke under a controller from one of the four named starts.
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "commands/Commands.h"
+#include "commands/ControllerFactory.h"
+#include "commands/OptionParsing.h"
+#include "control/Episode.h"
+#include "io/AtomicFile.h"
+#include "io/CsvWriter.h"
+#include "plot/EpisodeFigure.h"
+
+namespace arco::cli {
+
+namespace {
+
+struct EpisodeCommandOptions {
+    std::string string = "A";
+    std::string controller = "lookup";
+    std::string start = "band";
+    std::string map;
+    std::string csv;
+    std::string png;
+    bool json = false;
+    double stepMs = 35.0;
+    double rateScale = 1.0;
+    double alphaTip = 0.5;
+    int maxSteps = 400;
+};
+
+void writeSteps(const EpisodeRecord& e, const std::string& path)
+{
+    CsvWriter csv(path, {"step", "s", "frog_force_n", "contact_force_n", "bow_speed_m_per_s", "overridden", "regime",
+                         "stick_fraction", "slip_frequency_hz", "amplitude_m", "d_frog_force_n", "d_bow_speed_m_per_s"});
+    for (const ControlStepRecord& r : e.steps)
+        csv.textRow({std::to_string(r.step), formatCsvNumber(r.strokePosition), formatCsvNumber(r.frogForce),
+                     formatCsvNumber(r.contactForce), formatCsvNumber(r.bowSpeed), r.overridden ? "1" : "0",
+                     std::string(regimeId(r.regime)), formatCsvNumber(r.stickFraction),
+                     std::isfinite(r.slipFrequency) ? formatCsvNumber(r.slipFrequency) : "nan",
+                     formatCsvNumber(r.amplitude), formatCsvNumber(r.frogForceIncrement),
+                     formatCsvNumber(r.bowSpeedIncrement)});
+    csv.commit();
+}
+
+int runEpisodeCommand(const EpisodeCommandOptions& o)
+{
+    BowedStringSetup setup;
+    setup.geometry.string = openString(o.string);
+    EpisodeStart start;
+    if (!episodeStartFromId(o.start, start))
+        throw std::invalid_argument("unknown start '" + o.start + "' (expected band, cold, hot or dist)");
+    requireRange("--step-ms", o.stepMs, 1.0, 1000.0, "ms");
+    requireRange("--rate-scale", o.rateScale, 0.01, 100.0);
+    requireRange("--alpha-tip", o.alphaTip, 0.0, 1.0);
+    requireRange("--max-steps", o.maxSteps, 1, 100000);
+    if (!o.csv.empty())
+        checkWritable(o.csv);
+    if (!o.png.empty())
+        checkWritable(o.png);
+    ControllerChoice choice = makeController(o.controller, setup.geometry.string.name, o.map);
+
+    EpisodeOptions options;
+    options.control.stepSeconds = o.stepMs * 1e-3;
+    options.control.maxFrogForceStep *= o.rateScale;
+    options.control.maxBowSpeedStep *= o.rateScale;
+    options.control.alphaTip = o.alphaTip;
+    options.control.maxSteps = o.maxSteps;
+    const EpisodeRecord e = runEpisode(setup, *choice.controller, start, options);
+    const EpisodeSummary& s = e.summary;
+
+    if (!o.csv.empty())
+        writeSteps(e, o.csv);
+    char title[256];
+    std::snprintf(title, sizeof title, "%c string, %s, %s start: %d steps, %.1f%% Helmholtz%s", e.string,
+                  choice.description.c_str(), o.start.c_str(), s.steps, s.helmholtzPercent,
+                  s.completed ? "" : " (stroke did not reach the tip)");
+    if (!o.png.empty())
+        drawEpisode(e, o.png, title);
+
+    if (o.json) {
+        nlohmann::json j = {{"steps", s.steps},
+                            {"helmholtz_percent", s.helmholtzPercent},
+                            {"mean_stick_fraction", s.meanStickFraction},
+                            {"completed", s.completed},
+                            {"final_s", s.finalPosition}};
+        std::printf("%s\n", j.dump(2).c_str());
+        return 0;
+    }
+    std::printf("%s\n", title);
+    std::printf("  steps                 %d\n", s.steps);
+    std::printf("  Helmholtz             %.1f%% of steps\n", s.helmholtzPercent);
+    std::printf("  mean stick fraction   %.4f\n", s.meanStickFraction);
+    std::printf("  reached the tip       %s (final s = %.3f)\n", s.completed ? "yes" : "no", s.finalPosition);
+    if (!o.csv.empty() || !o.png.empty())
+        std::printf("wrote %s%s%s\n", o.csv.c_str(), (!o.csv.empty() && !o.png.empty()) ? ", " : "", o.png.c_str());
+    return 0;
+}
+
+} // namespace
+
+void registerEpisode(CLI::App& app, int& exitCode)
+{
+    auto o = std::make_shared<EpisodeCommandOptions>();
+    CLI::App* sub = app.add_subcommand("episode", "Run one bow stroke under a controller from a named start");
+    sub->add_option("--string", o->string, "String: G, D, A or E")->capture_default_str();
+    sub->add_option("--controller", o->controller, "lookup (map teacher) or hold (no control)")->capture_default_str();
+    sub->add_option("--start", o->start, "band, cold, hot or dist (band start with a mid-stroke bow-speed override)")
+        ->capture_default_str();
+    sub->add_option("--map", o->map, "Map for the lookup (default: Resources/maps/<S>-seconds.csv, the shipped map)");
+    sub->add_option("--csv", o->csv, "Per-step record");
+    sub->add_option("--png", o->png, "Plot: stick fraction and regime, commands, slip frequency per step");
+    sub->add_flag("--json", o->json, "Print {steps, helmholtz_percent, mean_stick_fraction, completed, final_s}");
+    sub->add_option("--step-ms", o->stepMs, "Control interval Delta t, ms")->capture_default_str();
+    sub->add_option("--rate-scale", o->rateScale, "Multiplies both rate limits (0.05 N, 0.012 m/s)")->capture_default_str();
+    sub->add_option("--alpha-tip", o->alphaTip, "Transmission factor at the tip")->capture_default_str();
+    sub->add_option("--max-steps", o->maxSteps, "Step limit of an episode")->capture_default_str();
+    sub->callback([o, &exitCode] { exitCode = runEpisodeCommand(*o); });
+}
+
+} // namespace arco::cli
