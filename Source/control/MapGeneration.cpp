@@ -7,7 +7,7 @@
 
 namespace arco {
 
-AnalysisWindow secondsMapWindow() { return {AnalysisWindow::Unit::Seconds, 0.080, 0.021}; }
+AnalysisWindow secondsMapWindow() { return {AnalysisWindow::Unit::Seconds, 0.080, 0.080}; }
 AnalysisWindow periodsMapWindow() { return {AnalysisWindow::Unit::Periods, 140.0, 60.0}; }
 
 PlayabilityMap generateMap(const BowedStringSetup& setup, const MapGenerationSettings& settings,

@@ -12,8 +12,10 @@ namespace arco {
 
 // The two conventions the paper uses:
 //  - seconds: 80 ms of settling (the paper's "shipped" map, the one the controllers were trained
-//    on) and an analysis window of 21 ms, chosen as the last 60% of one 35 ms control step so that a
-//    cell's verdict rests on the same evidence as the control loop's verdict on a step;
+//    on) and an 80 ms analysis window. The paper gives no window; 80 ms holds 15.7 periods on G,
+//    the lowest string, as many as one 35 ms control step holds on A, so every string's verdict
+//    rests on at least a control step's worth of periods. docs/maps.md shows how the lookup's scores
+//    depend on this choice (a 21 ms window starves G of periods; 50-200 ms agree with each other);
 //  - periods: 140 settling periods and a 60-period analysis window, which rescales with pitch and
 //    makes the map exactly invariant under a rigid stop.
 AnalysisWindow secondsMapWindow();

@@ -5,9 +5,10 @@
 //
 // Each lane is BowedString with ContactMode::Implicit, operation for operation: the same stencil,
 // the same predictor seed, branch selection, bracket, Halley/Newton/bisection iteration,
-// tolerances and cap. The lanes are vectorised across (the grid is stored [point][lane]) and the
-// contact iteration runs until every lane has converged, converged lanes frozen by masks, so a
-// lane's result is bit-identical to BowedString::step on the same inputs (Tests/test_batch.cpp).
+// tolerances and cap, so a lane's outputs are bit-identical to BowedString::step on the same
+// inputs (Tests/test_batch.cpp). With AVX-512 the lanes are vectorised: the grid is stored
+// [point][lane] and the contact iteration runs until every lane has converged, converged lanes
+// frozen by masks. Without AVX-512 the batch simply runs eight BowedStrings.
 // Both PhaseRule settings are supported. The explicit contact is not (it exists only to show that
 // it fails): the constructor rejects it.
 //
@@ -15,23 +16,25 @@
 // heap. No allocation after construction.
 
 #include <array>
+#include <optional>
 
 #include "physics/BowedString.h"
 #include "physics/LaneMath.h"
 
 namespace arco {
 
+inline constexpr int kBatchLanes = 8;
+
 struct BatchSample {
-    static constexpr int kLanes = lane_math::kLanes;
-    std::array<double, kLanes> bridgeForce;       // N
-    std::array<double, kLanes> relativeVelocity;  // m/s
-    std::array<double, kLanes> bowDisplacement;   // m
-    std::array<ContactPhase, kLanes> phase;
+    std::array<double, kBatchLanes> bridgeForce;       // N
+    std::array<double, kBatchLanes> relativeVelocity;  // m/s
+    std::array<double, kBatchLanes> bowDisplacement;   // m
+    std::array<ContactPhase, kBatchLanes> phase;
 };
 
 class BowedStringBatch {
 public:
-    static constexpr int kLanes = lane_math::kLanes;
+    static constexpr int kLanes = kBatchLanes;
     static constexpr int kMaxGridPoints = BowedString::kMaxGridPoints;
     using LaneValues = std::array<double, kLanes>;
 
@@ -53,6 +56,10 @@ public:
     void reset();
 
 private:
+    BowedStringSetup setup_;
+    StringScheme scheme_;
+
+#if ARCO_LANE_MATH_AVX512
     using Lanes = lane_math::Lanes;
     using Mask = lane_math::Mask;
 
@@ -71,13 +78,12 @@ private:
         Lanes lo, hi, guess;
         Mask stick, slipPositive;  // the phase the root will be reported in (multiple-root lanes)
     };
-    Bracket chooseBracket(Lanes vStar, Lanes guess, Mask multiple) const;
+    Bracket chooseBracket(Lanes vStar, Lanes guess) const;
+    Lanes solveInBrackets(Lanes vStar, Bracket bracket, Lanes& slope, Lanes& curvature) const;
     // The contact phase of v per lane by position (ContactSolver::phaseOf).
     void phaseOf(Lanes v, Mask& stick, Mask& slipPositive) const;
     void currentPhase(Mask& stick, Mask& slipPositive) const;
 
-    BowedStringSetup setup_;
-    StringScheme scheme_;
     ContactSolver solver_;  // setup time only: folds per lane in setForces
     LaneFriction friction_;
     double inverseTwoK_;
@@ -98,6 +104,10 @@ private:
     LaneValues* next_ = levels_[0].data();
     LaneValues* now_ = levels_[1].data();
     LaneValues* before_ = levels_[2].data();
+#else
+    std::array<std::optional<BowedString>, kLanes> strings_;
+    LaneValues force_{};
+#endif
 };
 
 } // namespace arco

@@ -1,20 +1,21 @@
 #pragma once
-// Eight doubles advanced in lock-step ("lanes"), and lane-parallel versions of the two kernels of
-// ScalarMath.h that the friction law uses (expNegativeFast, atanFast), for the batched string
-// engine (BowedStringBatch).
+// Eight doubles in one AVX-512 register ("lanes"), and lane-parallel versions of the two kernels
+// of ScalarMath.h that the friction law uses (expNegativeFast, atanFast), for the batched string
+// engine (BowedStringBatch). AVX-512 only: without it the batch runs scalar strings instead.
 //
-// The point is bit-identity with the scalar engine: every lane must see exactly the IEEE operations
-// the scalar code performs, in the same order, with a fused multiply-add exactly where the scalar
-// code fuses (scalar_math::detail::madd / std::fma) and nowhere else. So:
-//  - Lanes has only the operations the solver needs, each one instruction per lane;
-//  - expNegativeFast / atanFast below transcribe ScalarMath.h line by line (its madd is std::fma
-//    with __FMA__, which is why the AVX-512 path also requires __FMA__: every AVX-512 machine has
-//    it). If ScalarMath.h or FrictionCurve changes, this file must follow: the bit-identity test
-//    in Tests/test_batch.cpp is what notices;
-//  - the portable path (no AVX-512) runs plain per-lane loops and calls the scalar kernels
-//    themselves, so it is the scalar arithmetic by construction.
-// Both rely on the project's strict ISO mode (-std=c++20, hence -ffp-contract=off): with
-// contraction on, GCC may fuse a separate multiply and add differently here and in the scalar code.
+// The point is bit-identity with the scalar engine, so every lane must see exactly the IEEE
+// operations the scalar code performs, including where they are fused. That needs care, because
+// the scalar code's FMAs are not all written in its source: GCC contracts a*b+c in C++ even under
+// -std=c++20 (-ffp-contract=fast is its default outside ISO C), and it picks which product of a
+// sum to fuse by statement order, after inlining and tail duplication. So here:
+//  - a product is never fused implicitly: operator* is an opaque builtin (same vmulpd), which GCC's
+//    contraction cannot see through;
+//  - every FMA is explicit (madd), placed where ScalarMath.h calls madd/std::fma or where GCC 12
+//    -O3 -march=native fuses the scalar source (read off -fdump-tree-optimized; each such place is
+//    marked "contracted" in the code).
+// If ScalarMath.h, FrictionCurve, ContactSolver, BowedString, the compiler or its flags change, the
+// scalar bits may move and this code must follow: the bit-identity test (Tests/test_batch.cpp) is
+// what notices.
 
 #include <cmath>
 #include <cstdint>
@@ -28,6 +29,8 @@
 #define ARCO_LANE_MATH_AVX512 0
 #endif
 
+#if ARCO_LANE_MATH_AVX512
+
 namespace arco::lane_math {
 
 inline constexpr int kLanes = 8;
@@ -37,8 +40,6 @@ using Mask = std::uint8_t;
 inline constexpr Mask kAllLanes = 0xFF;
 inline Mask invert(Mask m) { return static_cast<Mask>(~m); }
 inline bool hasLane(Mask m, int lane) { return (m >> lane) & 1u; }
-
-#if ARCO_LANE_MATH_AVX512
 
 struct Lanes {
     __m512d v;
@@ -50,7 +51,13 @@ inline void store(double* p, Lanes x) { _mm512_storeu_pd(p, x.v); }
 
 inline Lanes operator+(Lanes a, Lanes b) { return {_mm512_add_pd(a.v, b.v)}; }
 inline Lanes operator-(Lanes a, Lanes b) { return {_mm512_sub_pd(a.v, b.v)}; }
-inline Lanes operator*(Lanes a, Lanes b) { return {_mm512_mul_pd(a.v, b.v)}; }
+// The rounding-control form with "current direction" is a plain vmulpd, but a builtin rather than
+// a vector '*', so GCC never contracts it into an FMA. (maskz_ with a full mask, here and below:
+// GCC 12's unmasked forms trip a false -Wuninitialized inside its own header.)
+inline Lanes operator*(Lanes a, Lanes b)
+{
+    return {_mm512_maskz_mul_round_pd(kAllLanes, a.v, b.v, _MM_FROUND_CUR_DIRECTION)};
+}
 inline Lanes operator/(Lanes a, Lanes b) { return {_mm512_div_pd(a.v, b.v)}; }
 // Negation flips the sign bit, as scalar -x does.
 inline Lanes operator-(Lanes a)
@@ -58,69 +65,8 @@ inline Lanes operator-(Lanes a)
     return {_mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(a.v), _mm512_set1_epi64(INT64_MIN)))};
 }
 inline Lanes abs(Lanes a) { return {_mm512_abs_pd(a.v)}; }
-inline Lanes fusedMultiplyAdd(Lanes a, Lanes b, Lanes c) { return {_mm512_fmadd_pd(a.v, b.v, c.v)}; }
 // Lanes of `ifTrue` where the mask is set, else of `ifFalse`: the scalar `m ? ifTrue : ifFalse`.
 inline Lanes select(Mask m, Lanes ifTrue, Lanes ifFalse) { return {_mm512_mask_blend_pd(m, ifFalse.v, ifTrue.v)}; }
-
-// Ordered comparisons: false for NaN, like the scalar operators.
-inline Mask lessThan(Lanes a, Lanes b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ); }
-inline Mask lessEqual(Lanes a, Lanes b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_LE_OQ); }
-inline Mask greaterThan(Lanes a, Lanes b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ); }
-inline Mask greaterEqual(Lanes a, Lanes b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ); }
-inline Mask equalTo(Lanes a, Lanes b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_EQ_OQ); }
-// std::isfinite: |x| < inf is false for both infinities and NaN.
-inline Mask isFinite(Lanes a) { return lessThan(abs(a), broadcast(INFINITY)); }
-
-#else  // portable: one scalar operation per lane
-
-struct Lanes {
-    double v[kLanes];
-};
-
-template <class Op>
-inline Lanes map(Op op)
-{
-    Lanes r;
-    for (int j = 0; j < kLanes; ++j)
-        r.v[j] = op(j);
-    return r;
-}
-template <class Test>
-inline Mask maskOf(Test test)
-{
-    Mask m = 0;
-    for (int j = 0; j < kLanes; ++j)
-        m = static_cast<Mask>(m | (test(j) ? 1u << j : 0u));
-    return m;
-}
-
-inline Lanes broadcast(double x) { return map([&](int) { return x; }); }
-inline Lanes load(const double* p) { return map([&](int j) { return p[j]; }); }
-inline void store(double* p, Lanes x)
-{
-    for (int j = 0; j < kLanes; ++j)
-        p[j] = x.v[j];
-}
-
-inline Lanes operator+(Lanes a, Lanes b) { return map([&](int j) { return a.v[j] + b.v[j]; }); }
-inline Lanes operator-(Lanes a, Lanes b) { return map([&](int j) { return a.v[j] - b.v[j]; }); }
-inline Lanes operator*(Lanes a, Lanes b) { return map([&](int j) { return a.v[j] * b.v[j]; }); }
-inline Lanes operator/(Lanes a, Lanes b) { return map([&](int j) { return a.v[j] / b.v[j]; }); }
-inline Lanes operator-(Lanes a) { return map([&](int j) { return -a.v[j]; }); }
-inline Lanes abs(Lanes a) { return map([&](int j) { return std::fabs(a.v[j]); }); }
-inline Lanes select(Mask m, Lanes ifTrue, Lanes ifFalse)
-{
-    return map([&](int j) { return hasLane(m, j) ? ifTrue.v[j] : ifFalse.v[j]; });
-}
-
-inline Mask lessThan(Lanes a, Lanes b) { return maskOf([&](int j) { return a.v[j] < b.v[j]; }); }
-inline Mask lessEqual(Lanes a, Lanes b) { return maskOf([&](int j) { return a.v[j] <= b.v[j]; }); }
-inline Mask greaterThan(Lanes a, Lanes b) { return maskOf([&](int j) { return a.v[j] > b.v[j]; }); }
-inline Mask greaterEqual(Lanes a, Lanes b) { return maskOf([&](int j) { return a.v[j] >= b.v[j]; }); }
-inline Mask equalTo(Lanes a, Lanes b) { return maskOf([&](int j) { return a.v[j] == b.v[j]; }); }
-inline Mask isFinite(Lanes a) { return maskOf([&](int j) { return std::isfinite(a.v[j]); }); }
-
-#endif
 
 inline Lanes operator+(Lanes a, double b) { return a + broadcast(b); }
 inline Lanes operator+(double a, Lanes b) { return broadcast(a) + b; }
@@ -131,14 +77,22 @@ inline Lanes operator*(double a, Lanes b) { return broadcast(a) * b; }
 inline Lanes operator/(Lanes a, double b) { return a / broadcast(b); }
 inline Lanes operator/(double a, Lanes b) { return broadcast(a) / b; }
 
-#if ARCO_LANE_MATH_AVX512
+// a * b + c with one rounding.
+inline Lanes madd(Lanes a, Lanes b, Lanes c) { return {_mm512_fmadd_pd(a.v, b.v, c.v)}; }
+inline Lanes madd(Lanes a, double b, double c) { return madd(a, broadcast(b), broadcast(c)); }
+inline Lanes madd(Lanes a, double b, Lanes c) { return madd(a, broadcast(b), c); }
+inline Lanes madd(double a, Lanes b, Lanes c) { return madd(broadcast(a), b, c); }
+inline Lanes madd(Lanes a, Lanes b, double c) { return madd(a, b, broadcast(c)); }
+inline Lanes madd(double a, Lanes b, double c) { return madd(broadcast(a), b, broadcast(c)); }
 
-// scalar_math::detail::madd, which is std::fma on this path.
-inline Lanes madd(Lanes a, Lanes b, Lanes c) { return fusedMultiplyAdd(a, b, c); }
-inline Lanes madd(Lanes a, double b, double c) { return fusedMultiplyAdd(a, broadcast(b), broadcast(c)); }
-inline Lanes madd(double a, Lanes b, Lanes c) { return fusedMultiplyAdd(broadcast(a), b, c); }
-inline Lanes madd(Lanes a, Lanes b, double c) { return fusedMultiplyAdd(a, b, broadcast(c)); }
-inline Lanes madd(double a, Lanes b, double c) { return fusedMultiplyAdd(broadcast(a), b, broadcast(c)); }
+// Ordered comparisons: false for NaN, like the scalar operators.
+inline Mask lessThan(Lanes a, Lanes b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ); }
+inline Mask lessEqual(Lanes a, Lanes b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_LE_OQ); }
+inline Mask greaterThan(Lanes a, Lanes b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ); }
+inline Mask greaterEqual(Lanes a, Lanes b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ); }
+inline Mask equalTo(Lanes a, Lanes b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_EQ_OQ); }
+// std::isfinite: |x| < inf is false for both infinities and NaN.
+inline Mask isFinite(Lanes a) { return lessThan(abs(a), broadcast(INFINITY)); }
 
 // scalar_math::expNegativeFast for each lane. Lanes outside its range (!(x < 708): a subnormal or
 // NaN result) are handed to the scalar kernel itself, exactly as the scalar code branches to
@@ -148,11 +102,10 @@ inline Lanes expNegativeFast(Lanes x)
     using namespace scalar_math::detail;
     const Lanes t = madd(x, kLog2e, kRoundShifter);
     const Lanes kd = t - kRoundShifter;
-    // 2^-k from the low bits of t. (maskz_ with a full mask: GCC 12's unmasked shift trips a false
-    // -Wuninitialized inside its own header.)
+    // 2^-k from the low bits of t.
     const __m512i kShifted = _mm512_maskz_slli_epi64(kAllLanes, _mm512_castpd_si512(t.v), 52);
     const Lanes scale{_mm512_castsi512_pd(_mm512_sub_epi64(_mm512_set1_epi64(std::int64_t{1023} << 52), kShifted))};
-    const Lanes s = madd(kd, broadcast(kLn2Lo), kd * kLn2Hi - x);
+    const Lanes s = madd(kd, kLn2Lo, madd(kd, kLn2Hi, -x));  // kd * kLn2Hi - x: contracted
     const Lanes s2 = s * s, s3 = s2 * s, s4 = s2 * s2, s7 = s3 * s4;
     const Lanes a0 = madd(kExpQ2, s, kExpQ1), a1 = madd(kExpQ4, s, kExpQ3), a2 = madd(kExpQ6, s, kExpQ5);
     const Lanes a3 = madd(kExpQ8, s, kExpQ7), a4 = madd(kExpQ10, s, kExpQ9);
@@ -194,7 +147,7 @@ inline Lanes atanFast(Lanes x)
     const Lanes z = u * u, z2 = z * z, z4 = z2 * z2;
     const Lanes b0 = madd(kAtanP1, z, kAtanP0), b1 = madd(kAtanP3, z, kAtanP2);
     const Lanes b2 = madd(kAtanP5, z, kAtanP4), b3 = madd(kAtanP7, z, kAtanP6);
-    const Lanes poly = madd(z4, madd(z4, broadcast(kAtanP8), madd(z2, b3, b2)), madd(z2, b1, b0));
+    const Lanes poly = madd(z4, madd(z4, kAtanP8, madd(z2, b3, b2)), madd(z2, b1, b0));
     const Lanes result = c + madd(u * z, poly, u);
     // std::copysign(result, x): bitwise select (0xCA = "A ? B : C") of the sign bit from x, the
     // rest from result.
@@ -203,11 +156,6 @@ inline Lanes atanFast(Lanes x)
                                                           _mm512_castpd_si512(result.v), 0xCA))};
 }
 
-#else
-
-inline Lanes expNegativeFast(Lanes x) { return map([&](int j) { return scalar_math::expNegativeFast(x.v[j]); }); }
-inline Lanes atanFast(Lanes x) { return map([&](int j) { return scalar_math::atanFast(x.v[j]); }); }
+} // namespace arco::lane_math
 
 #endif
-
-} // namespace arco::lane_math

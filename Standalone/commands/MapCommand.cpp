@@ -85,7 +85,7 @@ void registerMap(CLI::App& app, int& exitCode)
     sub->add_option("--string", o->string, "String: G, D, A or E")->capture_default_str();
     sub->add_option("--note", o->note, "Stopped note on that string, e.g. C5");
     sub->add_option("--window", o->window,
-                    "seconds (80 ms settling, 21 ms window: the shipped map) or periods (140 settling periods, 60-period window)")
+                    "seconds (80 ms settling, 80 ms window: the shipped map) or periods (140 settling periods, 60-period window)")
         ->capture_default_str();
     sub->add_option("--beta", o->beta, "Bow position, fraction of the sounding length")->capture_default_str();
     sub->add_option("--out", o->out, "Map file (default map-<S>-<window>.csv)");
