@@ -17,6 +17,7 @@ int main(int argc, char** argv)
     arco::cli::registerSimulate(app, exitCode);
     arco::cli::registerMap(app, exitCode);
     arco::cli::registerEpisode(app, exitCode);
+    arco::cli::registerTrain(app, exitCode);
     arco::cli::registerReproduce(app, exitCode);
     arco::cli::registerBench(app, exitCode);
     try {

@@ -22,9 +22,7 @@ constexpr int kLanes = BowedStringBatch::kLanes;
 
 bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
-// Steps a batch and eight scalar strings with the same inputs; returns the number of samples at
-// which some lane differed in any bit of any output (and reports the first).
-// (BowedString is held by pointer: its grid pointers point into itself, so a copy is not a string.)
+// BowedString is held by pointer: its grid pointers point into itself, so a copy is not a string.
 using ScalarStrings = std::vector<std::unique_ptr<BowedString>>;
 
 ScalarStrings makeStrings(const BowedStringSetup& setup)
@@ -35,6 +33,8 @@ ScalarStrings makeStrings(const BowedStringSetup& setup)
     return strings;
 }
 
+// Steps a batch and eight scalar strings with the same inputs; returns the number of samples at
+// which some lane differed in any bit of any output (and reports the first).
 int countMismatches(BowedStringBatch& batch, ScalarStrings& strings, const LaneValues& force,
                     const LaneValues& speed, int samples)
 {
@@ -83,6 +83,11 @@ TEST_CASE("batch lanes are bit-identical to scalar strings", "[batch]")
     const LaneValues force2{1.5, 0.0, 4.0, 0.01, 0.5, 2.5, 1.0, 0.3};
     const LaneValues speed2{-0.1, 0.3, 0.05, 0.4, 0.0, 0.2, 0.35, -0.4};
     CHECK(countMismatches(*batch, strings, force2, speed2, 10000) == 0);
+    // The comparison covered the bisection fallback, not only Halley steps.
+    std::uint64_t bisections = 0;
+    for (const auto& s : strings)
+        bisections += s->counters().bisections;
+    CHECK(bisections > 0);
 
     // reset() is BowedString::reset for every lane.
     batch->reset();
@@ -104,6 +109,21 @@ TEST_CASE("batch lanes match scalar strings with the tolerance phase rule and an
     const LaneValues force{0.2, 0.6, 1.0, 1.5, 2.0, 0.0, 3.5, 0.05};
     const LaneValues speed{0.1, 0.2, 0.3, 0.15, -0.3, 0.2, 0.25, 0.02};
     CHECK(countMismatches(*batch, strings, force, speed, 12000) == 0);
+}
+
+TEST_CASE("batch lanes match scalar strings when the iteration cap binds", "[batch]")
+{
+    BowedStringSetup setup;
+    setup.solver.maxIterations = 2;  // most slip onsets need more: capped lanes stop mid-bracket
+    const auto batch = std::make_unique<BowedStringBatch>(setup);
+    ScalarStrings strings = makeStrings(setup);
+    const LaneValues force{0.4, 0.9, 1.4, 1.9, 2.4, 2.9, 3.4, 3.9};
+    const LaneValues speed{0.35, 0.3, 0.25, 0.2, 0.15, 0.1, 0.05, -0.2};
+    CHECK(countMismatches(*batch, strings, force, speed, 8000) == 0);
+    std::uint64_t capped = 0;
+    for (const auto& s : strings)
+        capped += s->counters().capped;
+    CHECK(capped > 0);  // the test is only worth its name if the cap was reached
 }
 
 TEST_CASE("measureSteadyStates equals measureSteadyState cell by cell", "[batch]")
@@ -134,7 +154,7 @@ TEST_CASE("measureSteadyStates equals measureSteadyState cell by cell", "[batch]
         CHECK(b.stickFraction == a.stickFraction);
         CHECK(b.regime == a.regime);
         CHECK(b.slipOnsets == a.slipOnsets);
-        // Identical traces give identical metrics; the brief only asks 1e-12 of slipFrequency.
+        // Bit-identical traces give identical metrics: no tolerance needed, not even on frequencies.
         CHECK(sameOrBothNaN(b.slipFrequency, a.slipFrequency));
         CHECK(sameOrBothNaN(b.jitter, a.jitter));
         CHECK(b.slipsPerPeriod == a.slipsPerPeriod);
@@ -168,7 +188,7 @@ TEST_CASE("batch rejects invalid inputs", "[batch]")
 {
     BowedStringSetup explicitSetup;
     explicitSetup.contact = ContactMode::Explicit;
-    CHECK_THROWS_AS(BowedStringBatch(explicitSetup), std::invalid_argument);
+    CHECK_THROWS_AS(std::make_unique<BowedStringBatch>(explicitSetup), std::invalid_argument);
 
     BowedStringSetup setup;
     const auto batch = std::make_unique<BowedStringBatch>(setup);

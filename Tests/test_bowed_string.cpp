@@ -93,3 +93,18 @@ TEST_CASE("frog force is transmitted as alpha(s) and s advances with the bow", "
         stroke.advance(0.3, 1.0);
     CHECK(stroke.position == 1.0);
 }
+
+TEST_CASE("a copied string carries on exactly as the original, independently", "[physics]")
+{
+    BowedString original;
+    for (int i = 0; i < 3000; ++i)
+        original.step(1.5, 0.3);
+    BowedString copy = original;
+    BowedString assigned;
+    assigned = original;
+    for (int i = 0; i < 3000; ++i) {
+        const double a = original.step(1.5, 0.3).relativeVelocity;
+        REQUIRE(copy.step(1.5, 0.3).relativeVelocity == a);
+        REQUIRE(assigned.step(1.5, 0.3).relativeVelocity == a);
+    }
+}

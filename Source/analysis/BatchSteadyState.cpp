@@ -97,8 +97,9 @@ std::vector<SteadyState> measureSteadyStates(const BowedStringSetup& setup, cons
         threads = defaultThreadCount();
     threads = static_cast<unsigned>(std::min<std::size_t>(threads, blocks));
 
-    // One batch and one set of window buffers per worker, reused for every block it takes: a batch
-    // costs eight fold computations and 200 KB, worth amortising over a whole map.
+    // One job per thread, each pulling blocks from a shared counter (load balance: cells differ in
+    // cost) and keeping one batch and one set of window buffers for all of them: a batch costs a
+    // scan of the friction curve and 200 KB, worth amortising over a whole map.
     std::atomic<std::size_t> nextBlock{0};
     parallelFor(
         threads,

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "analysis/Parallel.h"
+#include "analysis/BatchSteadyState.h"
 
 namespace arco {
 
@@ -17,16 +17,19 @@ BandScan scanHelmholtzBand(const BowedStringSetup& setup, const BandScanSettings
     const double ratio = std::pow(settings.maxForce / settings.minForce, 1.0 / (n - 1));
     for (int i = 0; i < n; ++i)
         scan.forces.push_back(settings.minForce * std::pow(ratio, i));
-    scan.regimes.assign(static_cast<std::size_t>(n), Regime::Slipping);
-    parallelFor(
-        static_cast<std::size_t>(n),
-        [&](std::size_t i) {
-            HeldBowing bowing;
-            bowing.force = scan.forces[i];
-            bowing.speed = settings.speed;
-            scan.regimes[i] = measureSteadyState(setup, bowing, settings.window).metrics.regime;
-        },
-        settings.threads, onCellDone);
+    std::vector<HeldBowing> bowings(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        bowings[static_cast<std::size_t>(i)].force = scan.forces[static_cast<std::size_t>(i)];
+        bowings[static_cast<std::size_t>(i)].speed = settings.speed;
+    }
+    const std::vector<SteadyState> results = measureSteadyStates(setup, bowings, settings.window, {}, {}, settings.threads,
+                                                                 [&](std::size_t count) {
+                                                                     if (onCellDone)
+                                                                         for (std::size_t c = 0; c < count; ++c)
+                                                                             onCellDone();
+                                                                 });
+    for (const SteadyState& r : results)
+        scan.regimes.push_back(r.metrics.regime);
 
     int bestStart = -1, bestLength = 0;
     for (int i = 0; i < n;) {

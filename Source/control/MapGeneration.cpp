@@ -2,8 +2,7 @@
 
 #include <atomic>
 
-#include "analysis/Parallel.h"
-#include "analysis/Render.h"
+#include "analysis/BatchSteadyState.h"
 
 namespace arco {
 
@@ -26,24 +25,23 @@ PlayabilityMap generateMap(const BowedStringSetup& setup, const MapGenerationSet
 
     StickTolerance tolerance;
     tolerance.absolute = settings.tolerance;
+    std::vector<HeldBowing> bowings(total);
+    for (std::size_t k = 0; k < total; ++k) {
+        bowings[k].force = map.grid.force(static_cast<int>(k) / map.grid.speeds);
+        bowings[k].speed = map.grid.speed(static_cast<int>(k) % map.grid.speeds);
+    }
+    // Eight cells at a time on the batch engine, whose lanes are bit-identical to BowedString.
     std::atomic<std::size_t> done{0};
-    parallelFor(
-        total,
-        [&](std::size_t k) {
-            const int i = static_cast<int>(k) / map.grid.speeds;
-            const int j = static_cast<int>(k) % map.grid.speeds;
-            HeldBowing bowing;
-            bowing.force = map.grid.force(i);
-            bowing.speed = map.grid.speed(j);
-            const StickSlipMetrics m = measureSteadyState(setup, bowing, settings.window, tolerance).metrics;
-            map.cells[k] = {m.regime, m.stickFraction, m.slipFrequency, m.jitter, m.slipsPerPeriod};
-        },
-        settings.threads,
-        [&] {
-            const std::size_t d = ++done;
+    const std::vector<SteadyState> results =
+        measureSteadyStates(setup, bowings, settings.window, tolerance, {}, settings.threads, [&](std::size_t n) {
+            const std::size_t d = done += n;
             if (progress)
                 progress(d, total);
         });
+    for (std::size_t k = 0; k < total; ++k) {
+        const StickSlipMetrics& m = results[k].metrics;
+        map.cells[k] = {m.regime, m.stickFraction, m.slipFrequency, m.jitter, m.slipsPerPeriod};
+    }
     return map;
 }
 

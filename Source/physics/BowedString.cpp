@@ -17,6 +17,43 @@ BowedString::BowedString(const BowedStringSetup& setup)
     reset();
 }
 
+BowedString::BowedString(const BowedString& other)
+    : setup_(other.setup_), scheme_(other.scheme_), solver_(other.solver_), inverseTwoK_(other.inverseTwoK_)
+{
+    *this = other;
+}
+
+BowedString& BowedString::operator=(const BowedString& other)
+{
+    if (this == &other)
+        return *this;
+    setup_ = other.setup_;
+    scheme_ = other.scheme_;
+    solver_ = other.solver_;
+    inverseTwoK_ = other.inverseTwoK_;
+    a_ = other.a_;
+    b_ = other.b_;
+    c_ = other.c_;
+    auto rebase = [&](const double* p) {
+        if (p == other.a_.data())
+            return a_.data();
+        if (p == other.b_.data())
+            return b_.data();
+        return c_.data();
+    };
+    next_ = rebase(other.next_);
+    now_ = rebase(other.now_);
+    before_ = rebase(other.before_);
+    phase_ = other.phase_;
+    lastV_ = other.lastV_;
+    lastVStar_ = other.lastVStar_;
+    lastSlope_ = other.lastSlope_;
+    lastCurvature_ = other.lastCurvature_;
+    laggedV_ = other.laggedV_;
+    counters_ = other.counters_;
+    return *this;
+}
+
 void BowedString::reset()
 {
     a_.fill(0.0);

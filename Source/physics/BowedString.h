@@ -46,6 +46,9 @@ public:
     static constexpr int kMaxGridPoints = 1024;
 
     explicit BowedString(const BowedStringSetup& setup = {});
+    // Copies carry the whole state; the time-level pointers are rebased onto the copy's own arrays.
+    BowedString(const BowedString& other);
+    BowedString& operator=(const BowedString& other);
 
     const StringScheme& scheme() const { return scheme_; }
     const BowedStringSetup& setup() const { return setup_; }

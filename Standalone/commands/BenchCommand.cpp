@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <memory>
@@ -11,9 +12,18 @@
 #include <vector>
 
 #include "commands/Commands.h"
+#include "analysis/Parallel.h"
 #include "commands/OptionParsing.h"
 #include "diagnostics/StickSlipAnalysis.h"
+#include "control/Episode.h"
+#include "control/MapGeneration.h"
+#include "control/MapLookupController.h"
 #include "physics/BowedString.h"
+#include "physics/BowedStringBatch.h"
+
+#include <memory>
+
+#include <chrono>
 
 namespace arco::cli {
 
@@ -23,7 +33,93 @@ struct BenchOptions {
     bool json = false;
     double samples = 4e6;
     int repeats = 3;
+    bool skipMaps = false;
 };
+
+double threadCpuSeconds();
+
+double wallSeconds()
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct MapBench {
+    double cellsPerSecond = 0.0;        // wall, all cores
+    double fourMapsSeconds = 0.0;       // wall time for the four periods maps
+    unsigned threads = 0;
+};
+
+// All four 33 x 33 maps at 140 settling periods (the issue's target: <= 5 s on 2 cores).
+MapBench benchMaps()
+{
+    MapBench b;
+    b.threads = defaultThreadCount();
+    const double start = wallSeconds();
+    for (const OpenString& s : kOpenStrings) {
+        BowedStringSetup setup;
+        setup.geometry.string = s;
+        MapGenerationSettings settings;
+        settings.window = periodsMapWindow();
+        generateMap(setup, settings);
+    }
+    b.fourMapsSeconds = wallSeconds() - start;
+    b.cellsPerSecond = 4.0 * MapGrid{}.cellCount() / b.fourMapsSeconds;
+    return b;
+}
+
+struct BatchBench {
+    double laneSamplesPerCpuSecond = 0.0;
+    double realTimeFactorPerLane = 0.0;
+};
+
+// Eight A strings in lock-step (the sweep engine), forces spread 0.5-2 N at 0.30 m/s.
+BatchBench benchBatch(std::size_t samples)
+{
+    auto batch = std::make_unique<BowedStringBatch>(BowedStringSetup{});
+    BowedStringBatch::LaneValues force{}, speed{};
+    for (int k = 0; k < BowedStringBatch::kLanes; ++k) {
+        force[static_cast<std::size_t>(k)] = 0.5 + 1.5 * k / (BowedStringBatch::kLanes - 1);
+        speed[static_cast<std::size_t>(k)] = 0.30;
+    }
+    batch->setForces(force);
+    BatchSample out{};
+    double sink = 0.0;
+    const std::size_t steps = samples / BowedStringBatch::kLanes;
+    const double start = threadCpuSeconds();
+    for (std::size_t i = 0; i < steps; ++i) {
+        batch->step(speed, out);
+        sink += out.relativeVelocity[0];
+    }
+    const double cpu = threadCpuSeconds() - start;
+    BatchBench b;
+    b.laneSamplesPerCpuSecond = std::isfinite(sink) ? static_cast<double>(steps * BowedStringBatch::kLanes) / cpu : 0.0;
+    b.realTimeFactorPerLane = b.laneSamplesPerCpuSecond / BowedStringBatch::kLanes / batch->scheme().sampleRate;
+    return b;
+}
+
+struct ControlBench {
+    double stepsPerCpuSecond = 0.0;
+    double realTimeFactor = 0.0;
+    int steps = 0;
+};
+
+// Control steps of the lookup from the band start on A (simulation, analysis and decision).
+ControlBench benchControl()
+{
+    MapGenerationSettings settings;
+    settings.window = secondsMapWindow();
+    settings.grid.forces = settings.grid.speeds = 17;  // a coarse teacher is enough to time the loop
+    const PlayabilityMap map = generateMap(BowedStringSetup{}, settings);
+    MapLookupController lookup(map);
+    ControlBench b;
+    const double start = threadCpuSeconds();
+    for (int k = 0; k < 5; ++k)
+        b.steps += runEpisode(BowedStringSetup{}, lookup, EpisodeStart::Band).summary.steps;
+    const double cpu = threadCpuSeconds() - start;
+    b.stepsPerCpuSecond = b.steps / cpu;
+    b.realTimeFactor = b.stepsPerCpuSecond * ControlSettings{}.stepSeconds;
+    return b;
+}
 
 double threadCpuSeconds()
 {
@@ -92,6 +188,18 @@ int runBench(const BenchOptions& o)
             std::fprintf(stderr, "bench: %c string...\n", s.name);
         results.push_back(benchString(s, samples, o.repeats));
     }
+    if (!o.json)
+        std::fprintf(stderr, "bench: batched strings...\n");
+    const BatchBench batch = benchBatch(samples);
+    if (!o.json)
+        std::fprintf(stderr, "bench: control loop...\n");
+    const ControlBench control = benchControl();
+    MapBench maps;
+    if (!o.skipMaps) {
+        if (!o.json)
+            std::fprintf(stderr, "bench: four periods maps...\n");
+        maps = benchMaps();
+    }
     constexpr double kStkBowed = 2.9e7;  // STK 4.6.2 waveguide Bowed on these machines (issue anchor)
     if (o.json) {
         nlohmann::json j;
@@ -105,6 +213,16 @@ int runBench(const BenchOptions& o)
                                     {"real_time_factor", r.realTimeFactor},
                                     {"iterations_per_solve", r.iterationsPerSolve},
                                     {"stick_fraction", r.stickFraction}});
+        j["batch"] = {{"lanes", BowedStringBatch::kLanes},
+                      {"lane_samples_per_cpu_second", batch.laneSamplesPerCpuSecond},
+                      {"real_time_factor_per_lane", batch.realTimeFactorPerLane}};
+        j["control"] = {{"steps_per_cpu_second", control.stepsPerCpuSecond},
+                        {"real_time_factor", control.realTimeFactor}};
+        if (!o.skipMaps)
+            j["maps"] = {{"cells_per_second", maps.cellsPerSecond},
+                         {"four_periods_maps_seconds", maps.fourMapsSeconds},
+                         {"threads", maps.threads},
+                         {"target_seconds", 5.0}};
         std::printf("%s\n", j.dump(2).c_str());
         return 0;
     }
@@ -116,6 +234,13 @@ int runBench(const BenchOptions& o)
                     r.realTimeFactor, r.iterationsPerSolve, r.stickFraction);
     std::printf("anchor: STK 4.6.2 waveguide Bowed ~%.2g samples/s; target on A: >= %.2g (600x real time at 48 kHz)\n",
                 kStkBowed, kStkBowed);
+    std::printf("batched (%d A strings in lock-step, one core): %.4g lane-samples/cpu-s (%.0fx real time per lane)\n",
+                BowedStringBatch::kLanes, batch.laneSamplesPerCpuSecond, batch.realTimeFactorPerLane);
+    std::printf("\ncontrol loop (lookup, band start on A, one core): %.0f steps/cpu-s, %.1fx real time\n",
+                control.stepsPerCpuSecond, control.realTimeFactor);
+    if (!o.skipMaps)
+        std::printf("maps (33 x 33, 140 settling periods, %u threads): %.0f cells/s; all four maps in %.2f s (target <= 5 s)\n",
+                    maps.threads, maps.cellsPerSecond, maps.fourMapsSeconds);
     return 0;
 }
 
@@ -128,6 +253,7 @@ void registerBench(CLI::App& app, int& exitCode)
     sub->add_flag("--json", o->json, "Print results as JSON");
     sub->add_option("--samples", o->samples, "Samples per run")->capture_default_str();
     sub->add_option("--repeats", o->repeats, "Runs per string (the best is reported)")->capture_default_str();
+    sub->add_flag("--skip-maps", o->skipMaps, "Skip the map-generation benchmark (~10 s)");
     sub->callback([o, &exitCode] { exitCode = runBench(*o); });
 }
 

@@ -13,5 +13,6 @@ void registerReproduce(CLI::App& app, int& exitCode);
 void registerBench(CLI::App& app, int& exitCode);
 void registerMap(CLI::App& app, int& exitCode);
 void registerEpisode(CLI::App& app, int& exitCode);
+void registerTrain(CLI::App& app, int& exitCode);
 
 } // namespace arco::cli

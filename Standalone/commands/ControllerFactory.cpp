@@ -1,10 +1,12 @@
 #include "commands/ControllerFactory.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
 #include "control/MapFile.h"
 #include "control/MapLookupController.h"
+#include "io/ModelFile.h"
 
 #ifndef ARCO_RESOURCE_DIR
 #define ARCO_RESOURCE_DIR "Resources"
@@ -28,6 +30,27 @@ std::filesystem::path shippedMapPath(char string, const std::string& window)
     return path;
 }
 
+std::filesystem::path cacheDirectory()
+{
+    if (const char* env = std::getenv("ARCO_CACHE"); env && *env)
+        return env;
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+        return std::filesystem::path(xdg) / "arco";
+    if (const char* home = std::getenv("HOME"); home && *home)
+        return std::filesystem::path(home) / ".cache" / "arco";
+    return std::filesystem::temp_directory_path() / "arco-cache";
+}
+
+std::filesystem::path shippedControllerPath(char string, const std::string& arch)
+{
+    const std::filesystem::path path = resourceDirectory() / "controllers" / (std::string(1, string) + "-" + arch + ".json");
+    if (!std::filesystem::exists(path))
+        throw std::runtime_error("shipped controller '" + path.string() + "' is missing; train it with: arco train --string " +
+                                 std::string(1, string) + " --arch " + arch + " --out " + path.string() +
+                                 " (or scripts/train-controllers.sh for all of them)");
+    return path;
+}
+
 ControllerChoice makeController(const std::string& word, char string, const std::string& mapPath)
 {
     ControllerChoice choice;
@@ -46,7 +69,17 @@ ControllerChoice makeController(const std::string& word, char string, const std:
         choice.description = "map lookup (" + path.filename().string() + ")";
         return choice;
     }
-    throw std::invalid_argument("unknown controller '" + word + "' (expected lookup or hold)");
+    if (word.size() > 5 && word.substr(word.size() - 5) == ".json") {
+        LoadedModel loaded = loadModel(word);
+        if (loaded.provenance.string != string)
+            std::fprintf(stderr, "arco: note: controller '%s' was trained on the %c string, running it on %c\n",
+                         word.c_str(), loaded.provenance.string, string);
+        choice.description = std::string(architectureId(loaded.model->architecture())) + " controller (" +
+                             std::filesystem::path(word).filename().string() + ")";
+        choice.controller = std::make_unique<NeuralController>(std::move(loaded.model), loaded.scaling);
+        return choice;
+    }
+    throw std::invalid_argument("unknown controller '" + word + "' (expected lookup, hold or a model .json file)");
 }
 
 } // namespace arco::cli

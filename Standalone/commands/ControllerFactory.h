@@ -17,13 +17,20 @@ std::filesystem::path resourceDirectory();
 // Resources/maps/<S>-<window>.csv. Throws with a message saying how to generate it when missing.
 std::filesystem::path shippedMapPath(char string, const std::string& window);
 
+// Where datasets are cached: $ARCO_CACHE, else $XDG_CACHE_HOME/arco, else ~/.cache/arco.
+std::filesystem::path cacheDirectory();
+
+// Resources/controllers/<S>-<arch>.json, the shipped trained controllers.
+std::filesystem::path shippedControllerPath(char string, const std::string& arch);
+
 struct ControllerChoice {
     std::unique_ptr<PlayabilityMap> map;          // kept alive for the lookup
     std::unique_ptr<BowController> controller;
     std::string description;
 };
 
-// "hold", "lookup" (reads `mapPath`, or the string's shipped seconds map when empty).
+// "hold", "lookup" (reads `mapPath`, or the string's shipped seconds map when empty), or the path of a
+// trained controller (.json).
 ControllerChoice makeController(const std::string& word, char string, const std::string& mapPath);
 
 } // namespace arco::cli

@@ -109,7 +109,7 @@ void registerEpisode(CLI::App& app, int& exitCode)
     auto o = std::make_shared<EpisodeCommandOptions>();
     CLI::App* sub = app.add_subcommand("episode", "Run one bow stroke under a controller from a named start");
     sub->add_option("--string", o->string, "String: G, D, A or E")->capture_default_str();
-    sub->add_option("--controller", o->controller, "lookup (map teacher) or hold (no control)")->capture_default_str();
+    sub->add_option("--controller", o->controller, "lookup (map teacher), hold (no control), or a trained model file (.json)")->capture_default_str();
     sub->add_option("--start", o->start, "band, cold, hot or dist (band start with a mid-stroke bow-speed override)")
         ->capture_default_str();
     sub->add_option("--map", o->map, "Map for the lookup (default: Resources/maps/<S>-seconds.csv, the shipped map)");

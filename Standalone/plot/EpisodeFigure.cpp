@@ -74,6 +74,12 @@ Range frequencyRange(const std::vector<double>& values, double nominal)
         high = std::max(high, nominal);
     }
     if (!std::isfinite(low)) return {0.0, 1.0};
+    // Steps with stray threshold crossings (a near-stalled bow) can read tens of kHz; keep the axis on
+    // the musical range and pin such points to its edge instead of flattening every other step.
+    if (std::isfinite(nominal) && nominal > 0.0) {
+        low = std::max(low, 0.0);
+        high = std::min(high, 3.0 * nominal);
+    }
     const double minimumSpan = std::max(0.02 * std::abs(std::isfinite(nominal) ? nominal : high), 1e-6);
     if (high - low < minimumSpan) {
         const double middle = 0.5 * (low + high);
@@ -236,9 +242,14 @@ Canvas renderEpisode(const EpisodeRecord& episode, const std::string& title)
     frequency.xGrid(xTicks);
     frequency.yGrid(frequencyTicks);
     frequency.horizontalLine(episode.nominalF0, ink::reference, 2, true);
-    frequency.polyline(series.step, series.slipFrequency, ink::slipFrequency, 2);
-    for (const ControlStepRecord& record : episode.steps)
-        frequency.marker(record.step, record.slipFrequency, ink::slipFrequency, std::max(1, markerRadius - 1),
+    const Range shown = layout.slipFrequency.y;
+    std::vector<double> pinned = series.slipFrequency;
+    for (double& v : pinned)
+        if (std::isfinite(v))
+            v = std::clamp(v, shown.min, shown.max);
+    frequency.polyline(series.step, pinned, ink::slipFrequency, 2);
+    for (std::size_t k = 0; k < episode.steps.size(); ++k)
+        frequency.marker(episode.steps[k].step, pinned[k], ink::slipFrequency, std::max(1, markerRadius - 1),
                          ink::slipFrequency);
     frequency.frame();
     frequency.xTicks(xTicks);

@@ -59,8 +59,36 @@ done
 leftovers=$(ls -A | grep -c '\.tmp' || true)
 [[ $leftovers -eq 0 ]] && pass || fail "temporary files left behind: $(ls -A)"
 
+# A map: the file, its figure, and the lookup reading it in an episode.
+if out=$("$arco" map --string E --window seconds --out m.csv --quiet 2>&1); then
+  [[ -s m.csv && -s m.png ]] && pass || fail "map wrote no m.csv/m.png"
+  head -n 1 m.csv | grep -q "arco playability map" && pass || fail "m.csv has no header"
+  if out=$("$arco" episode --string E --controller lookup --map m.csv --start band --json --csv steps.csv --png ep.png 2>&1); then
+    [[ $out == *'"helmholtz_percent"'* && $out == *'"completed"'* && $out == *'"final_s"'* ]] && pass \
+      || fail "episode --json lacks fields: $out"
+    [[ -s steps.csv && -s ep.png ]] && pass || fail "episode wrote no steps.csv/ep.png"
+  else
+    fail "episode failed: $out"
+  fi
+  # The map belongs to E: the A string must refuse it.
+  expect_error "E string" episode --string A --controller lookup --map m.csv
+else
+  fail "map failed: $out"
+fi
+head -c 300 m.csv > truncated.csv 2>/dev/null
+expect_error "truncated.csv" episode --string E --controller lookup --map truncated.csv
+expect_error "'wobble'" episode --controller wobble
+expect_error "'tepid'" episode --start tepid
+expect_error "'hourly'" map --window hourly --out x.csv
+[[ -e x.csv ]] && fail "x.csv was left behind" || pass
+printf '{"format": "arco-controller", "version": 99}' > bad.json
+expect_error "bad.json" episode --controller bad.json
+expect_error "'lstm'" train --arch lstm --out never.json
+[[ -e never.json ]] && fail "never.json was left behind" || pass
+
 # Every command has --help.
-for c in "simulate" "reproduce" "reproduce validation" "bench"; do
+for c in "simulate" "map" "episode" "train" "reproduce" "reproduce validation" "reproduce map" "reproduce baselines" \
+         "reproduce ladder" "reproduce results" "reproduce board" "reproduce cost" "bench"; do
   # shellcheck disable=SC2086
   "$arco" $c --help >/dev/null 2>&1 && pass || fail "arco $c --help failed"
 done

@@ -1,0 +1,116 @@
+// arco train: build (or reuse) the labelled dataset for a string and fit one controller to it.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "commands/Commands.h"
+#include "commands/ControllerFactory.h"
+#include "commands/OptionParsing.h"
+#include "control/MapFile.h"
+#include "io/AtomicFile.h"
+#include "io/ModelFile.h"
+#include "learning/DatasetCache.h"
+#include "learning/Trainer.h"
+#include "report/Progress.h"
+
+namespace arco::cli {
+
+namespace {
+
+struct TrainOptions {
+    std::string string = "A";
+    std::string arch = "gru";
+    std::uint64_t seed = 1;
+    std::string out;
+    std::string map;
+    std::string cache;
+    int trajectories = 500;
+    std::uint64_t dataSeed = 1;
+    int maxEpochs = 600;
+    int patience = 25;
+    bool quiet = false;
+};
+
+int runTrain(const TrainOptions& o)
+{
+    BowedStringSetup setup;
+    setup.geometry.string = openString(o.string);
+    Architecture architecture;
+    if (!architectureFromId(o.arch, architecture))
+        throw std::invalid_argument("unknown architecture '" + o.arch + "' (expected mlp, gru, mingru, mingru2, mingru3, ssm)");
+    requireRange("--trajectories", o.trajectories, 10, 100000);
+    requireRange("--max-epochs", o.maxEpochs, 1, 100000);
+    requireRange("--patience", o.patience, 1, 100000);
+    const std::string out = o.out.empty() ? std::string(1, setup.geometry.string.name) + "-" + o.arch + ".json" : o.out;
+    checkWritable(out);
+    const std::filesystem::path mapPath = o.map.empty() ? shippedMapPath(setup.geometry.string.name, "seconds")
+                                                        : std::filesystem::path(o.map);
+    const PlayabilityMap map = loadMap(mapPath);
+
+    DatasetSettings data;
+    data.trajectories = o.trajectories;
+    data.seed = o.dataSeed;
+    std::string what;
+    Progress dataProgress("dataset " + std::string(1, setup.geometry.string.name), static_cast<std::size_t>(o.trajectories),
+                          !o.quiet);
+    const TrainingData trainingData =
+        loadOrGenerate(o.cache.empty() ? cacheDirectory() : std::filesystem::path(o.cache), setup, map, data, &what,
+                       [&](std::size_t, std::size_t) { dataProgress.advance(); });
+    dataProgress.finish();
+    if (!o.quiet)
+        std::fprintf(stderr, "dataset: %s (%zu samples)\n", what.c_str(), trainingData.sampleCount());
+
+    TrainingSettings settings;
+    settings.seed = o.seed;
+    settings.maxEpochs = o.maxEpochs;
+    settings.patience = o.patience;
+    std::unique_ptr<SequenceModel> model = makeModel(architecture);
+    const TrainingResult r = trainModel(*model, trainingData, settings, [&](const EpochReport& e) {
+        if (!o.quiet && (e.epoch % 10 == 0 || e.epoch == 1))
+            std::fprintf(stderr, "train %s: epoch %d, training loss %.5f, validation loss %.5f\n", o.arch.c_str(), e.epoch,
+                         e.trainingLoss, e.validationLoss);
+    });
+
+    ModelProvenance p;
+    p.string = setup.geometry.string.name;
+    p.seed = o.seed;
+    p.epochs = r.epochs;
+    p.bestEpoch = r.bestEpoch;
+    p.trainingLoss = r.trainingLoss;
+    p.validationLoss = r.bestValidationLoss;
+    p.trainingSeconds = r.seconds;
+    p.dataset = mapIdentity(map) + ", " + std::to_string(o.trajectories) + " trajectories, data seed " + std::to_string(o.dataSeed);
+    saveModel(out, *model, modelScaling(r.inputs, r.outputs), p);
+    std::printf("trained %s on %c (seed %llu, %d parameters): %d epochs, best at %d\n", o.arch.c_str(), p.string,
+                static_cast<unsigned long long>(o.seed), model->parameterCount(), r.epochs, r.bestEpoch);
+    std::printf("  training loss     %.6f\n", r.trainingLoss);
+    std::printf("  validation loss   %.6f (initial %.6f)\n", r.bestValidationLoss, r.initialValidationLoss);
+    std::printf("  fit time          %.2f s\n", r.seconds);
+    std::printf("wrote %s\n", out.c_str());
+    return 0;
+}
+
+} // namespace
+
+void registerTrain(CLI::App& app, int& exitCode)
+{
+    auto o = std::make_shared<TrainOptions>();
+    CLI::App* sub = app.add_subcommand("train", "Train a bow controller on the map teacher's labels");
+    sub->add_option("--string", o->string, "String: G, D, A or E")->capture_default_str();
+    sub->add_option("--arch", o->arch, "mlp, gru, mingru, mingru2, mingru3 or ssm")->capture_default_str();
+    sub->add_option("--seed", o->seed, "Training seed (split, initialisation, batch order)")->capture_default_str();
+    sub->add_option("--out", o->out, "Model file (default <S>-<arch>.json)");
+    sub->add_option("--map", o->map, "Teacher map (default: the shipped seconds map of the string)");
+    sub->add_option("--cache", o->cache, "Dataset cache directory (default $ARCO_CACHE or ~/.cache/arco)");
+    sub->add_option("--trajectories", o->trajectories, "Trajectories of 30 steps in the dataset")->capture_default_str();
+    sub->add_option("--data-seed", o->dataSeed, "Dataset seed")->capture_default_str();
+    sub->add_option("--max-epochs", o->maxEpochs, "Epoch limit")->capture_default_str();
+    sub->add_option("--patience", o->patience, "Early-stopping patience, epochs")->capture_default_str();
+    sub->add_flag("--quiet", o->quiet, "No progress on stderr");
+    sub->callback([o, &exitCode] { exitCode = runTrain(*o); });
+}
+
+} // namespace arco::cli

@@ -1,0 +1,41 @@
+#pragma once
+// The trained-controller file (JSON; see docs/controllers.md): architecture, version, the
+// normalisation constants, every named parameter block, and how the model was trained. A malformed
+// or mismatched file is rejected here, at load time, with the field at fault named.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "learning/NeuralController.h"
+
+namespace arco::cli {
+
+struct ModelProvenance {
+    char string = 'A';
+    std::uint64_t seed = 0;
+    int epochs = 0;
+    int bestEpoch = 0;
+    double trainingLoss = 0.0;
+    double validationLoss = 0.0;
+    double trainingSeconds = 0.0;
+    std::string dataset;  // what the labels were (string, map, trajectories, seed)
+};
+
+struct LoadedModel {
+    std::unique_ptr<SequenceModel> model;
+    ModelScaling scaling;
+    ModelProvenance provenance;
+};
+
+inline constexpr int kModelFileVersion = 1;
+
+void saveModel(const std::filesystem::path& path, const SequenceModel& model, const ModelScaling& scaling,
+               const ModelProvenance& provenance);
+LoadedModel loadModel(const std::filesystem::path& path);
+// The same, from text (tests); `source` names it in error messages.
+LoadedModel parseModel(const std::string& text, const std::string& source);
+std::string formatModel(const SequenceModel& model, const ModelScaling& scaling, const ModelProvenance& provenance);
+
+} // namespace arco::cli
