@@ -290,7 +290,8 @@ struct GradientCheck {
     double maxRelativeError = 0.0;       // over parameters whose gradient exceeds kSignificant
     double maxAbsoluteErrorSmall = 0.0;  // over the others
     double projectionRelativeError = 0.0;
-    int significant = 0;
+    int significant = 0;  // parameters checked in relative terms
+    int parameters = 0;
 };
 
 // The five-point central difference (f(-2h) - 8 f(-h) + 8 f(h) - f(2h)) / 12h: its truncation error
@@ -352,6 +353,19 @@ GradientCheck checkGradient(SequenceModel& model, const Eigen::MatrixXd& x, int 
     const double exact = analytic.dot(direction);
     result.projectionRelativeError = std::abs(numeric - exact) / std::max(std::abs(numeric), std::abs(exact));
     return result;
+}
+
+// The check on a perturbed, initialised model, B random sequences of 8 steps.
+GradientCheck gradientCheck(Architecture a, int batch)
+{
+    std::mt19937_64 rng(100 * static_cast<std::uint64_t>(batch) + static_cast<std::uint64_t>(a));
+    const auto model = initialisedModel(a, 11);
+    perturb(*model, rng, 0.1);
+    const Eigen::MatrixXd x = gaussian(8 * batch, kModelInputs, rng);
+    const Eigen::MatrixXd w = gaussian(8 * batch, kModelOutputs, rng);
+    GradientCheck check = checkGradient(*model, x, batch, w, rng);
+    check.parameters = model->parameterCount();
+    return check;
 }
 
 } // namespace
@@ -427,16 +441,8 @@ TEST_CASE("backward matches central finite differences on every parameter", "[mo
 {
     for (Architecture a : kArchitectures) {
         INFO(architectureId(a));
-        std::mt19937_64 rng(100 + static_cast<int>(a));
-        const auto model = initialisedModel(a, 11);
-        perturb(*model, rng, 0.1);
-        const Eigen::MatrixXd x = gaussian(8, kModelInputs, rng);
-        const Eigen::MatrixXd w = gaussian(8, kModelOutputs, rng);
-        const GradientCheck check = checkGradient(*model, x, 1, w, rng);
-        std::printf("gradient check %-8s single: max rel %.2e over %d params, small-grad abs %.1e, projection rel %.1e\n",
-                    std::string(architectureId(a)).c_str(), check.maxRelativeError, check.significant,
-                    check.maxAbsoluteErrorSmall, check.projectionRelativeError);
-        CHECK(check.significant > model->parameterCount() / 2);
+        const GradientCheck check = gradientCheck(a, 1);
+        CHECK(check.significant > check.parameters / 2);
         CHECK(check.maxRelativeError <= 1e-6);
         CHECK(check.maxAbsoluteErrorSmall <= 1e-9);
         CHECK(check.projectionRelativeError <= 1e-6);
@@ -477,10 +483,7 @@ TEST_CASE("the batched pass equals the sequences one by one, and its gradient ma
         CHECK(maxAbs(yBatch - ySequences) <= 1e-12);
         CHECK(maxAbs(batched - offset - summed) <= 1e-12 * std::max(1.0, maxAbs(summed)));
 
-        const GradientCheck check = checkGradient(*model, x, kBatch, w, rng);
-        std::printf("gradient check %-8s batch3: max rel %.2e over %d params, small-grad abs %.1e, projection rel %.1e\n",
-                    std::string(architectureId(a)).c_str(), check.maxRelativeError, check.significant,
-                    check.maxAbsoluteErrorSmall, check.projectionRelativeError);
+        const GradientCheck check = gradientCheck(a, kBatch);
         CHECK(check.maxRelativeError <= 1e-6);
         CHECK(check.maxAbsoluteErrorSmall <= 1e-9);
         CHECK(check.projectionRelativeError <= 1e-6);
@@ -581,6 +584,26 @@ TEST_CASE("resetState() returns to the zero state; step() repeats exactly", "[mo
     }
 }
 
+TEST_CASE("step() saturates cleanly: extreme inputs give finite outputs", "[models]")
+{
+    // The activations go through exp, which overflows to inf for these inputs; the formulas must
+    // still give exactly saturated gates (Activations.h), never NaN.
+    for (Architecture a : kArchitectures) {
+        INFO(architectureId(a));
+        const auto model = initialisedModel(a, 41);
+        model->resetState();
+        double in[kModelInputs], out[kModelOutputs];
+        bool finite = true;
+        for (int t = 0; t < 300; ++t) {
+            for (int k = 0; k < kModelInputs; ++k)
+                in[k] = ((t + k) % 3 - 1) * 1e4;
+            model->step(in, out);
+            finite = finite && std::isfinite(out[0]) && std::isfinite(out[1]);
+        }
+        CHECK(finite);
+    }
+}
+
 TEST_CASE("the training interface rejects malformed shapes", "[models]")
 {
     for (Architecture a : kArchitectures) {
@@ -597,8 +620,8 @@ TEST_CASE("the training interface rejects malformed shapes", "[models]")
     }
 }
 
-// Timings for the report (hidden: run with arco_tests "[models-bench]").
-TEST_CASE("model timings", "[.][models-bench]")
+// Timings and gradient-check figures for reports (hidden: run with arco_tests "[models-bench]").
+TEST_CASE("model timings and gradient-check figures", "[.][models-bench]")
 {
     using Clock = std::chrono::steady_clock;
     auto seconds = [](Clock::time_point from) { return std::chrono::duration<double>(Clock::now() - from).count(); };
@@ -628,7 +651,8 @@ TEST_CASE("model timings", "[.][models-bench]")
         }
         const double sequenceMs = seconds(t1) / kPasses * 1e3;
 
-        const Eigen::MatrixXd batch = gaussian(30 * 32, kModelInputs, rng), dBatch = gaussian(30 * 32, kModelOutputs, rng);
+        const Eigen::MatrixXd batch = gaussian(30 * 32, kModelInputs, rng);
+        const Eigen::MatrixXd dBatch = gaussian(30 * 32, kModelOutputs, rng);
         constexpr int kBatches = 200;
         const auto t2 = Clock::now();
         for (int i = 0; i < kBatches; ++i) {
@@ -637,9 +661,18 @@ TEST_CASE("model timings", "[.][models-bench]")
         }
         const double batchMsPerSequence = seconds(t2) / kBatches / 32 * 1e3;
         // A fit of 150 epochs over 500 sequences of 30 steps (forward + backward only).
-        std::printf("%-8s step %.3f us | fwd+bwd 30 steps: %.4f ms single, %.4f ms/seq in batches of 32 | "
-                    "150 x 500 seq: %.1f s single, %.1f s batched (%g)\n",
+        CHECK(std::isfinite(sink + g(0)));  // the outputs are used, so the loops cannot be optimised away
+        std::printf("%-8s step %.3f us | fwd+bwd of 30 steps: %.4f ms alone, %.4f ms per sequence in batches of 32 | "
+                    "150 epochs x 500 sequences: %.1f s alone, %.1f s batched\n",
                     std::string(architectureId(a)).c_str(), stepUs, sequenceMs, batchMsPerSequence,
-                    sequenceMs * 1e-3 * 150 * 500, batchMsPerSequence * 1e-3 * 150 * 500, sink * 0.0 + g(0) * 0.0);
+                    sequenceMs * 1e-3 * 150 * 500, batchMsPerSequence * 1e-3 * 150 * 500);
     }
+    for (int batch : {1, 3})
+        for (Architecture a : kArchitectures) {
+            const GradientCheck c = gradientCheck(a, batch);
+            std::printf("gradient check %-8s B=%d: max relative error %.1e (%d of %d parameters with |g| > %.0e), "
+                        "max absolute error below %.1e, random projection %.1e\n",
+                        std::string(architectureId(a)).c_str(), batch, c.maxRelativeError, c.significant,
+                        c.parameters, kSignificant, c.maxAbsoluteErrorSmall, c.projectionRelativeError);
+        }
 }

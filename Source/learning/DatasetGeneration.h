@@ -52,12 +52,14 @@ struct DatasetSettings {
     ControlSettings control;
     // Exploration: each EXECUTED increment is the teacher's label plus uniform noise in
     // [-explorationNoise, +explorationNoise] x the rate limit of that axis (the loop still clips the
-    // sum to the limits and the box); the recorded label stays the teacher's. Without it the data
-    // holds only the teacher's own path, which converges onto a target and sits there, while a
-    // learned controller makes small errors and drifts off that path into states it was never shown.
-    // A quarter of the rate limit covers a neighbourhood of a few steps' width around the path while
-    // the teacher, which moves at up to the full limit, still dominates the motion.
-    double explorationNoise = 0.25;
+    // sum to the limits and the box); the recorded label stays the teacher's. It makes the loop
+    // visit states off the teacher's own path, the states a slightly wrong learned controller drifts
+    // into. Default 0, the paper's data (it adds none): the recovery and boundary-crossing
+    // trajectories already start off that path, and on A, 12 training seeds x the four episode starts
+    // for both the GRU and the MLP, noise of 0.05, 0.1 and 0.25 improved no start (band, hot and
+    // disturbance within +-3 points of Helmholtz time; the cold start, which either recovers or does
+    // not, scattered most and was best without noise). Kept as the knob for that ablation.
+    double explorationNoise = 0.0;
     unsigned threads = 0;  // 0 = all cores; the result does not depend on it
 };
 

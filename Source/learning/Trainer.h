@@ -28,10 +28,10 @@ struct TrainingSettings {
     std::uint64_t seed = 1;         // split, initialisation and batch order all derive from it
     double validationShare = 0.15;  // of the trajectories, held out (the paper's 15%)
     // Trajectories per Adam step: 2 x 30 = 60 rows, ~213 steps per epoch on the paper's 425
-    // training trajectories. An epoch costs about the same whatever the batch (the passes dominate),
-    // and on the A data set smaller batches reach an equal or lower validation loss in fewer epochs:
-    // with 8 the MLP ran into the 600-epoch cap (~550 epochs), with 2 it stops after ~300-450 and the
-    // GRU after ~180 (measured, both seeds 1 and 2; see the [training-benchmark] test).
+    // training trajectories. An epoch costs about the same whatever the batch (~10 ms for the GRU with
+    // batch 2 or 8), so smaller batches buy more updates for the same time; on the A data set they
+    // reach the same validation loss in fewer epochs: with 8 the MLP ran into the 600-epoch cap, with
+    // 2 it stops after ~300-370 and the GRU after ~150-170 (seeds 1 and 2).
     int batchTrajectories = 2;
     int maxEpochs = 600;
     // Epochs without a new best validation loss before stopping. 25: the validation loss of these

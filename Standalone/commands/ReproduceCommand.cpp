@@ -201,6 +201,23 @@ int runBoardCommand(const LearningOptions& o)
     return 0;
 }
 
+int runCapacity(const LearningOptions& o)
+{
+    BowedStringSetup setup;  // A
+    const PlayabilityMap map = loadMap(shippedMapPath('A', "seconds"));
+    std::string what;
+    const TrainingData data = loadOrGenerate(o.cache.empty() ? cacheDirectory() : std::filesystem::path(o.cache), setup, map,
+                                             DatasetSettings{}, &what);
+    if (!o.quiet)
+        std::fprintf(stderr, "dataset A: %s\n", what.c_str());
+    const ResultTable rows = capacityRows(data, map, {}, [&](const std::string& family) {
+        if (!o.quiet)
+            std::fprintf(stderr, "reproduce capacity: %s...\n", family.c_str());
+    });
+    printTable(rows, o.json);
+    return 0;
+}
+
 int runCost(const LearningOptions& o)
 {
     printTable(costRows(measureArchitectureCosts()), o.json);
@@ -284,6 +301,12 @@ void registerReproduce(CLI::App& app, int& exitCode)
     board->add_option("--seeds", bo->seeds, "Seeds per architecture and string (the paper: 20)")->capture_default_str();
     board->add_option("--archs", bo->architectures, "Comma-separated architectures")->capture_default_str();
     board->callback([bo, &exitCode] { exitCode = runBoardCommand(*bo); });
+
+    auto ca = std::make_shared<LearningOptions>();
+    CLI::App* capacity = reproduce->add_subcommand(
+        "capacity", "Table 'capacity': linear map, MLP 32-32, MLP 256^3 and exact recall on A (takes a few minutes)");
+    addLearningOptions(capacity, *ca);
+    capacity->callback([ca, &exitCode] { exitCode = runCapacity(*ca); });
 
     auto c = std::make_shared<LearningOptions>();
     CLI::App* cost = reproduce->add_subcommand("cost", "Table 'archcost': parameters, MACs and time per control step");

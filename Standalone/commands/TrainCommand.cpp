@@ -2,7 +2,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <cstdio>
+#include <string_view>
+#include <vector>
 #include <memory>
 #include <string>
 
@@ -13,6 +16,8 @@
 #include "io/AtomicFile.h"
 #include "io/ModelFile.h"
 #include "learning/DatasetCache.h"
+#include "analysis/LearningExperiments.h"
+#include "analysis/Parallel.h"
 #include "learning/Trainer.h"
 #include "report/Progress.h"
 
@@ -31,6 +36,7 @@ struct TrainOptions {
     std::uint64_t dataSeed = 1;
     int maxEpochs = 600;
     int patience = 25;
+    int candidates = 1;
     bool quiet = false;
 };
 
@@ -64,28 +70,73 @@ int runTrain(const TrainOptions& o)
         std::fprintf(stderr, "dataset: %s (%zu samples)\n", what.c_str(), trainingData.sampleCount());
 
     TrainingSettings settings;
-    settings.seed = o.seed;
     settings.maxEpochs = o.maxEpochs;
     settings.patience = o.patience;
-    std::unique_ptr<SequenceModel> model = makeModel(architecture);
-    const TrainingResult r = trainModel(*model, trainingData, settings, [&](const EpochReport& e) {
-        if (!o.quiet && (e.epoch % 10 == 0 || e.epoch == 1))
-            std::fprintf(stderr, "train %s: epoch %d, training loss %.5f, validation loss %.5f\n", o.arch.c_str(), e.epoch,
-                         e.trainingLoss, e.validationLoss);
-    });
+    requireRange("--candidates", o.candidates, 1, 100);
+
+    // One fit per candidate seed; with several, each is scored on the four starts (the board score,
+    // mean % of steps in Helmholtz) and the best is kept. Selection is by closed-loop score because
+    // training loss does not predict it (paper, "Capacity of the Function Approximator").
+    struct Candidate {
+        std::uint64_t seed;
+        std::unique_ptr<SequenceModel> model;
+        TrainingResult result;
+        std::array<EpisodeSummary, 4> episodes{};
+        double score = 0.0;
+    };
+    std::vector<Candidate> candidates(static_cast<std::size_t>(o.candidates));
+    const int stringIndex = static_cast<int>(std::string_view("GDAE").find(setup.geometry.string.name));
+    parallelFor(candidates.size(), [&](std::size_t k) {
+        Candidate& c = candidates[k];
+        c.seed = o.seed + k;
+        c.model = makeModel(architecture);
+        TrainingSettings s = settings;
+        s.seed = c.seed;
+        c.result = trainModel(*c.model, trainingData, s, [&](const EpochReport& e) {
+            if (!o.quiet && candidates.size() == 1 && (e.epoch % 10 == 0 || e.epoch == 1))
+                std::fprintf(stderr, "train %s: epoch %d, training loss %.5f, validation loss %.5f\n", o.arch.c_str(),
+                             e.epoch, e.trainingLoss, e.validationLoss);
+        });
+        if (candidates.size() > 1) {
+            NeuralController controller(makeModel(architecture), modelScaling(c.result.inputs, c.result.outputs));
+            controller.model().parameters() = c.model->parameters();
+            c.episodes = evaluateController(controller, kOpenStrings[static_cast<std::size_t>(stringIndex)]);
+            double sum = 0.0;
+            for (const EpisodeSummary& e : c.episodes)
+                sum += e.helmholtzPercent;
+            c.score = sum / 4.0;
+            if (!o.quiet)
+                std::fprintf(stderr, "candidate seed %llu: %d epochs, validation loss %.5f, board score %.1f%% "
+                                     "(band %.1f, cold %.1f, hot %.1f, dist %.1f)\n",
+                             static_cast<unsigned long long>(c.seed), c.result.epochs, c.result.bestValidationLoss, c.score,
+                             c.episodes[0].helmholtzPercent, c.episodes[1].helmholtzPercent,
+                             c.episodes[2].helmholtzPercent, c.episodes[3].helmholtzPercent);
+        }
+    }, candidates.size() > 1 ? 0u : 1u);
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < candidates.size(); ++k)
+        if (candidates[k].score > candidates[best].score)
+            best = k;
+    Candidate& chosen = candidates[best];
+    const TrainingResult& r = chosen.result;
+    SequenceModel& model = *chosen.model;
 
     ModelProvenance p;
     p.string = setup.geometry.string.name;
-    p.seed = o.seed;
+    p.seed = chosen.seed;
     p.epochs = r.epochs;
     p.bestEpoch = r.bestEpoch;
     p.trainingLoss = r.trainingLoss;
     p.validationLoss = r.bestValidationLoss;
     p.trainingSeconds = r.seconds;
     p.dataset = mapIdentity(map) + ", " + std::to_string(o.trajectories) + " trajectories, data seed " + std::to_string(o.dataSeed);
-    saveModel(out, *model, modelScaling(r.inputs, r.outputs), p);
+    saveModel(out, model, modelScaling(r.inputs, r.outputs), p);
     std::printf("trained %s on %c (seed %llu, %d parameters): %d epochs, best at %d\n", o.arch.c_str(), p.string,
-                static_cast<unsigned long long>(o.seed), model->parameterCount(), r.epochs, r.bestEpoch);
+                static_cast<unsigned long long>(chosen.seed), model.parameterCount(), r.epochs, r.bestEpoch);
+    if (candidates.size() > 1)
+        std::printf("  chosen of %zu seeds by board score %.1f%% (band %.1f, cold %.1f, hot %.1f, dist %.1f)\n",
+                    candidates.size(), chosen.score, chosen.episodes[0].helmholtzPercent, chosen.episodes[1].helmholtzPercent,
+                    chosen.episodes[2].helmholtzPercent, chosen.episodes[3].helmholtzPercent);
     std::printf("  training loss     %.6f\n", r.trainingLoss);
     std::printf("  validation loss   %.6f (initial %.6f)\n", r.bestValidationLoss, r.initialValidationLoss);
     std::printf("  fit time          %.2f s\n", r.seconds);
@@ -109,6 +160,9 @@ void registerTrain(CLI::App& app, int& exitCode)
     sub->add_option("--data-seed", o->dataSeed, "Dataset seed")->capture_default_str();
     sub->add_option("--max-epochs", o->maxEpochs, "Epoch limit")->capture_default_str();
     sub->add_option("--patience", o->patience, "Early-stopping patience, epochs")->capture_default_str();
+    sub->add_option("--candidates", o->candidates,
+                    "Train seeds seed..seed+N-1 and keep the best by board score (mean % Helmholtz over the four starts)")
+        ->capture_default_str();
     sub->add_flag("--quiet", o->quiet, "No progress on stderr");
     sub->callback([o, &exitCode] { exitCode = runTrain(*o); });
 }

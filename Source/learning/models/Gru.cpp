@@ -107,7 +107,8 @@ void Gru::backwardBatch(const Eigen::MatrixXd& dLossdY, Eigen::VectorXd& gradien
         dgh_.block(2 * n, c, n, B).array() = dgi_.block(2 * n, c, n, B).array() * r;
         // Reset gate (through r * (W_hn h + b_hn)) and update gate pre-activations; for these the
         // input and recurrent sides see the same gradient.
-        dgi_.block(0, c, n, B).array() = dgi_.block(2 * n, c, n, B).array() * hn_.middleCols(c, B).array() * r * (1.0 - r);
+        dgi_.block(0, c, n, B).array() =
+            dgi_.block(2 * n, c, n, B).array() * hn_.middleCols(c, B).array() * r * (1.0 - r);
         dgi_.block(n, c, n, B).array() = g * (hPrev - cand) * u * (1.0 - u);
         dgh_.block(0, c, 2 * n, B) = dgi_.block(0, c, 2 * n, B);
         if (t > 0) {

@@ -1,6 +1,7 @@
 #include "learning/models/ModelBase.h"
 
 #include <stdexcept>
+#include <string>
 
 namespace arco::models {
 
@@ -16,7 +17,8 @@ void ModelBase::beginBackward(const Eigen::MatrixXd& dLossdY, const Eigen::Vecto
     if (batch_ == 0)
         throw std::logic_error("backward: no forward pass to differentiate");
     if (dLossdY.rows() != columns() || dLossdY.cols() != kModelOutputs)
-        throw std::invalid_argument("backward: dLossdY must be " + std::to_string(columns()) + " x 2, as the last forward");
+        throw std::invalid_argument("backward: dLossdY must be " + std::to_string(columns()) +
+                                    " x 2, as the last forward");
     checkGradientSize(gradient, parameterCount());
 }
 

@@ -45,13 +45,19 @@ inline ConstMatrixView view(const Eigen::VectorXd& flat, const BlockRef& b)
 {
     return ConstMatrixView(flat.data() + b.offset, b.rows, b.cols);
 }
-inline MatrixView view(Eigen::VectorXd& flat, const BlockRef& b) { return MatrixView(flat.data() + b.offset, b.rows, b.cols); }
+inline MatrixView view(Eigen::VectorXd& flat, const BlockRef& b)
+{
+    return MatrixView(flat.data() + b.offset, b.rows, b.cols);
+}
 // A bias or other single-column block as a vector.
 inline ConstVectorView vectorView(const Eigen::VectorXd& flat, const BlockRef& b)
 {
     return ConstVectorView(flat.data() + b.offset, b.size());
 }
-inline VectorView vectorView(Eigen::VectorXd& flat, const BlockRef& b) { return VectorView(flat.data() + b.offset, b.size()); }
+inline VectorView vectorView(Eigen::VectorXd& flat, const BlockRef& b)
+{
+    return VectorView(flat.data() + b.offset, b.size());
+}
 
 // Uniform in [0, 1) from the top 53 bits of the engine. Not std::uniform_real_distribution, whose
 // algorithm is implementation-defined: the same seed must give the same network on every platform.

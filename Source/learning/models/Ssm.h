@@ -16,8 +16,8 @@
 //   out    = W_o [y_1 .. y_K, e] + b_o
 // Stable by construction: every transition factor lies in (0, 1) whatever the weights. The usual
 // skip D u of an SSM is left out because the readout already sees e, of which u_k is a linear
-// function; u_k has no bias (the state's input is already offset through b_B), as in Mamba where
-// the signal entering the scan is a bias-free projection.
+// function, so D would be redundant. u_k has no bias, as in Mamba, where the signal entering the
+// scan is a bias-free projection. With those two choices E = 21 gives exactly the paper's 1382.
 //
 // Parameters: 8E + K(2E + 1 + S) + 2K(S E + S) + 2(K + E) + 2. The paper's K = 2, S = 12, E = 21:
 //   W_e 147 + b_e 21 + W_u 42 + W_d 42 + b_d 2 + a_log 24 + W_B 504 + b_B 24 + W_C 504 + b_C 24
@@ -26,7 +26,9 @@
 // "a_log" (S x K, column k is head k), "W_B" (KS x E, rows [head 1; head 2; ..]), "b_B" (KS),
 // "W_C" (KS x E), "b_C" (KS), "W_o" (2 x (K + E), columns [y_1 .. y_K, e]), "b_o" (2).
 // Multiply-accumulates per step: the weights (1285) plus the recurrence's K(4S + 1) = 98 products
-// that are not weights (dt A, dt u, (dt u) B, Abar s, C . s): 1383.
+// that are not weights (dt A, dt u, (dt u) B, Abar s, C . s): 1383. (The paper's Table "archcost"
+// gives 1920 for its state-space model, 592 of them not weights; it does not give that design,
+// only its parameter count, which this one matches.)
 //
 // Initialisation: Glorot-uniform weights (W_B and W_C per head); a_log,n = log(n) for n = 1..S
 // (the S4D-real decays A_n = -n); b_d sets the step size of a fresh network log-spaced from
