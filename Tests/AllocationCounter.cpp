@@ -10,8 +10,6 @@ thread_local std::size_t tAllocations = 0;
 
 void* allocate(std::size_t size)
 {
-    if (tCounting)
-        ++tAllocations;
     if (size == 0)
         size = 1;
     if (void* p = std::malloc(size))
@@ -21,8 +19,6 @@ void* allocate(std::size_t size)
 
 void* allocateAligned(std::size_t size, std::align_val_t alignment)
 {
-    if (tCounting)
-        ++tAllocations;
     const std::size_t a = static_cast<std::size_t>(alignment);
     const std::size_t rounded = (size + a - 1) / a * a;
     if (void* p = std::aligned_alloc(a, rounded == 0 ? a : rounded))
@@ -31,6 +27,53 @@ void* allocateAligned(std::size_t size, std::align_val_t alignment)
 }
 
 } // namespace
+
+// Eigen and C code allocate with malloc, not operator new: interpose the C allocator too (glibc
+// exports its own implementation as __libc_*), so nothing reaches the heap uncounted.
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+
+void* malloc(std::size_t size)
+{
+    if (tCounting)
+        ++tAllocations;
+    return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size)
+{
+    if (tCounting)
+        ++tAllocations;
+    return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size)
+{
+    if (tCounting)
+        ++tAllocations;
+    return __libc_realloc(p, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size)
+{
+    if (tCounting)
+        ++tAllocations;
+    return __libc_memalign(alignment, size);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t size)
+{
+    if (tCounting)
+        ++tAllocations;
+    *out = __libc_memalign(alignment, size);
+    return *out ? 0 : 12;  // ENOMEM
+}
+void* memalign(std::size_t alignment, std::size_t size)
+{
+    if (tCounting)
+        ++tAllocations;
+    return __libc_memalign(alignment, size);
+}
+}
 
 void* operator new(std::size_t size) { return allocate(size); }
 void* operator new[](std::size_t size) { return allocate(size); }

@@ -1,7 +1,7 @@
 #pragma once
 // Counts heap allocations made by the current thread while a scope is open. The test binary
-// replaces the global operator new (AllocationCounter.cpp) with one that forwards to malloc and,
-// when counting is on for the calling thread, counts. Used to prove that the real-time paths
+// interposes malloc and its relatives (and routes operator new through them, AllocationCounter.cpp);
+// when counting is on for the calling thread, every heap allocation is counted, Eigen's included. Used to prove that the real-time paths
 // (a string sample, a control step, an inference step) never allocate.
 
 #include <cstddef>

@@ -98,13 +98,15 @@ TEST_CASE("inference allocates nothing and a reset restores the first answer", "
         controller.reset();
         const ControlIncrement first = controller.decide(z, context);
         ControlIncrement later{};
+        std::size_t allocations = 0;
         {
             arco::testing::AllocationCounter counter;
             for (int i = 0; i < 100; ++i)
                 later = controller.decide(z, context);
-            INFO(architectureId(a));
-            CHECK(counter.count() == 0);
+            allocations = counter.count();
         }
+        INFO(architectureId(a));
+        CHECK(allocations == 0);
         CHECK(std::isfinite(later.frogForce));
         controller.reset();
         const ControlIncrement again = controller.decide(z, context);

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include "AllocationCounter.h"
@@ -22,6 +23,10 @@ TEST_CASE("the allocation counter counts", "[realtime]")
     std::vector<double>* v = new std::vector<double>(10);
     delete v;
     CHECK(counter.count() >= 2);
+    void* raw = std::malloc(64);  // what Eigen does
+    asm volatile("" : : "r"(raw) : "memory");  // keep the compiler from eliding the pair
+    std::free(raw);
+    CHECK(counter.count() >= 3);
 }
 
 TEST_CASE("a string sample allocates nothing, bowed or free, implicit or explicit", "[realtime]")

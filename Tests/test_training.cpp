@@ -35,7 +35,9 @@ using namespace arco;
 namespace {
 
 // y_t = x_t W + b (+ h_t v with h_t = lambda h_{t-1} + x_t . u when recurrent). Small enough to
-// train in milliseconds; the recurrent one makes the trainer take its per-sequence (BPTT) path.
+// train in milliseconds. It keeps SequenceModel's default forwardBatch/backwardBatch, which replay
+// forward()/backward() per sequence of the documented time-major layout: the recurrent toy only
+// learns its memory target if the trainer lays its batches out that way.
 class ToyModel final : public SequenceModel {
 public:
     explicit ToyModel(bool recurrent) : recurrent_(recurrent) { parameters_.setZero(recurrent ? 25 : 16); }
@@ -215,6 +217,70 @@ TrainingSettings quickTraining()
     return s;
 }
 
+// Everything a small (12 x 10) data set must satisfy whatever the exploration: shapes, finite
+// features, commands in the box, kinds 5/4/3, starts and excursions where documented, and labels
+// that are exactly the teacher's increment from the recorded state, clipped to the rate limits.
+void checkTeacherData(const TrainingData& one, const PlayabilityMap& map, const DatasetSettings& settings)
+{
+    const BowedStringSetup string;
+    const ControlSettings& c = settings.control;
+    const CommandBox box = commandBoxFor(string.geometry.string, c.box);
+    REQUIRE(one.trajectories.size() == 12);
+    MapLookupController teacher(map);
+    int kinds[3] = {0, 0, 0};
+    double largestForceLabel = 0.0, largestSpeedLabel = 0.0;
+    for (const Trajectory& t : one.trajectories) {
+        ++kinds[static_cast<int>(t.kind)];
+        REQUIRE(t.features.rows() == 10);
+        REQUIRE(t.features.cols() == 7);
+        REQUIRE(t.increments.rows() == 10);
+        REQUIRE(t.increments.cols() == 2);
+        CHECK(t.features.allFinite());
+        CHECK(t.increments.allFinite());
+        CHECK(t.features(0, kStroke) <= 0.6);
+        for (Eigen::Index r = 0; r < 10; ++r) {
+            const double s = t.features(r, kStroke), force = t.features(r, kFrogForce), speed = t.features(r, kBowSpeed);
+            CHECK(std::fabs(t.increments(r, 0)) <= c.maxFrogForceStep);
+            CHECK(std::fabs(t.increments(r, 1)) <= c.maxBowSpeedStep);
+            CHECK(force >= box.frogForceMin);
+            CHECK(force <= box.frogForceMax);
+            CHECK(speed >= box.bowSpeedMin);
+            CHECK(speed <= box.bowSpeedMax);
+            CHECK(t.features(r, kRegimeLabel) >= 1.0);
+            CHECK(t.features(r, kRegimeLabel) <= 6.0);
+            if (r > 0)
+                CHECK(s >= t.features(r - 1, kStroke));
+            // The label is the teacher's increment from these commands at the next step's s, clipped.
+            const double next = std::min(1.0, s + speed * c.stepSeconds / c.bowLength);
+            double targetForce = force, targetSpeed = speed;
+            teacher.target(next, force, speed, c, box, targetForce, targetSpeed);
+            CHECK(t.increments(r, 0) == Approx(std::clamp(targetForce - force, -c.maxFrogForceStep, c.maxFrogForceStep)).margin(1e-12));
+            CHECK(t.increments(r, 1) == Approx(std::clamp(targetSpeed - speed, -c.maxBowSpeedStep, c.maxBowSpeedStep)).margin(1e-12));
+            largestForceLabel = std::max(largestForceLabel, std::fabs(t.increments(r, 0)));
+            largestSpeedLabel = std::max(largestSpeedLabel, std::fabs(t.increments(r, 1)));
+        }
+        const double alpha0 = 1.0 - (1.0 - c.alphaTip) * t.features(0, kStroke);
+        if (t.kind != TrajectoryKind::Recovery) {
+            // Starts on a Helmholtz cell rescaled to frog force at the start s.
+            CHECK(nearestCell(map, alpha0 * t.features(0, kFrogForce), t.features(0, kBowSpeed)).regime == Regime::Helmholtz);
+        }
+        if (t.kind == TrajectoryKind::BoundaryCrossing) {
+            // Step steps/2 ran under a point of the box outside the band.
+            const double s = t.features(5, kStroke);
+            const double alpha = 1.0 - (1.0 - c.alphaTip) * s;
+            CHECK(nearestCell(map, alpha * t.features(5, kFrogForce), t.features(5, kBowSpeed)).regime != Regime::Helmholtz);
+        }
+    }
+    // 40/30/30 of 12.
+    CHECK(kinds[static_cast<int>(TrajectoryKind::Tracking)] == 5);
+    CHECK(kinds[static_cast<int>(TrajectoryKind::BoundaryCrossing)] == 4);
+    CHECK(kinds[static_cast<int>(TrajectoryKind::Recovery)] == 3);
+    // Somewhere the teacher asks for a full rate-limited step (recoveries start far from the band).
+    CHECK(largestForceLabel == c.maxFrogForceStep);
+    CHECK(largestSpeedLabel == c.maxBowSpeedStep);
+
+}
+
 } // namespace
 
 TEST_CASE("the normaliser z-scores columns, inverts exactly, and survives a constant column", "[training]")
@@ -293,7 +359,7 @@ TEST_CASE("the split is by trajectory, 15% held out, seeded; the normalisers see
 TEST_CASE("training lowers the validation loss substantially on a learnable target", "[training]")
 {
     for (bool recurrent : {false, true}) {
-        INFO((recurrent ? "recurrent toy (BPTT path)" : "feedforward toy (stacked path)"));
+        INFO((recurrent ? "recurrent toy" : "feedforward toy"));
         const TrainingData data = syntheticData(60, 20, 11, /*memory=*/recurrent);
         ToyModel model(recurrent);
         std::vector<EpochReport> reports;
@@ -415,8 +481,6 @@ TEST_CASE("the teacher's data set: shapes, kinds, labels within the rate limits,
     CHECK(reportedTotal == 12);
 
     const DatasetSettings settings = smallDataset(1);
-    const ControlSettings& c = settings.control;
-    const CommandBox box = commandBoxFor(string.geometry.string, c.box);
     CHECK(one.string == 'A');
     CHECK(one.seed == 1);
     CHECK(one.mapIdentity == mapIdentity(map));
@@ -424,58 +488,17 @@ TEST_CASE("the teacher's data set: shapes, kinds, labels within the rate limits,
     REQUIRE(one.trajectories.size() == 12);
     CHECK(one.sampleCount() == 120);
 
-    MapLookupController teacher(map);
-    int kinds[3] = {0, 0, 0};
-    double largestForceLabel = 0.0, largestSpeedLabel = 0.0;
-    for (const Trajectory& t : one.trajectories) {
-        ++kinds[static_cast<int>(t.kind)];
-        REQUIRE(t.features.rows() == 10);
-        REQUIRE(t.features.cols() == 7);
-        REQUIRE(t.increments.rows() == 10);
-        REQUIRE(t.increments.cols() == 2);
-        CHECK(t.features.allFinite());
-        CHECK(t.increments.allFinite());
-        CHECK(t.features(0, kStroke) <= 0.6);
-        for (Eigen::Index r = 0; r < 10; ++r) {
-            const double s = t.features(r, kStroke), force = t.features(r, kFrogForce), speed = t.features(r, kBowSpeed);
-            CHECK(std::fabs(t.increments(r, 0)) <= c.maxFrogForceStep);
-            CHECK(std::fabs(t.increments(r, 1)) <= c.maxBowSpeedStep);
-            CHECK(force >= box.frogForceMin);
-            CHECK(force <= box.frogForceMax);
-            CHECK(speed >= box.bowSpeedMin);
-            CHECK(speed <= box.bowSpeedMax);
-            CHECK(t.features(r, kRegimeLabel) >= 1.0);
-            CHECK(t.features(r, kRegimeLabel) <= 6.0);
-            if (r > 0)
-                CHECK(s >= t.features(r - 1, kStroke));
-            // The label is the teacher's increment from these commands at the next step's s, clipped.
-            const double next = std::min(1.0, s + speed * c.stepSeconds / c.bowLength);
-            double targetForce = force, targetSpeed = speed;
-            teacher.target(next, force, speed, c, box, targetForce, targetSpeed);
-            CHECK(t.increments(r, 0) == Approx(std::clamp(targetForce - force, -c.maxFrogForceStep, c.maxFrogForceStep)).margin(1e-12));
-            CHECK(t.increments(r, 1) == Approx(std::clamp(targetSpeed - speed, -c.maxBowSpeedStep, c.maxBowSpeedStep)).margin(1e-12));
-            largestForceLabel = std::max(largestForceLabel, std::fabs(t.increments(r, 0)));
-            largestSpeedLabel = std::max(largestSpeedLabel, std::fabs(t.increments(r, 1)));
-        }
-        const double alpha0 = 1.0 - (1.0 - c.alphaTip) * t.features(0, kStroke);
-        if (t.kind != TrajectoryKind::Recovery) {
-            // Starts on a Helmholtz cell rescaled to frog force at the start s.
-            CHECK(nearestCell(map, alpha0 * t.features(0, kFrogForce), t.features(0, kBowSpeed)).regime == Regime::Helmholtz);
-        }
-        if (t.kind == TrajectoryKind::BoundaryCrossing) {
-            // Step steps/2 ran under a point of the box outside the band.
-            const double s = t.features(5, kStroke);
-            const double alpha = 1.0 - (1.0 - c.alphaTip) * s;
-            CHECK(nearestCell(map, alpha * t.features(5, kFrogForce), t.features(5, kBowSpeed)).regime != Regime::Helmholtz);
-        }
-    }
-    // 40/30/30 of 12.
-    CHECK(kinds[static_cast<int>(TrajectoryKind::Tracking)] == 5);
-    CHECK(kinds[static_cast<int>(TrajectoryKind::BoundaryCrossing)] == 4);
-    CHECK(kinds[static_cast<int>(TrajectoryKind::Recovery)] == 3);
-    // Somewhere the teacher asks for a full rate-limited step (recoveries start far from the band).
-    CHECK(largestForceLabel == c.maxFrogForceStep);
-    CHECK(largestSpeedLabel == c.maxBowSpeedStep);
+    checkTeacherData(one, map, settings);
+
+    // Exploration moves the executed commands, so other states are visited, but every label is still
+    // the teacher's answer to the state actually recorded.
+    DatasetSettings explored = smallDataset(2);
+    explored.explorationNoise = 0.5;
+    const TrainingData noisy = generateTrainingData(string, map, explored);
+    checkTeacherData(noisy, map, explored);
+    CHECK_FALSE(identical(one, noisy));
+    CHECK(noisy.trajectories[0].features.row(0) == one.trajectories[0].features.row(0));  // same start
+    CHECK(noisy.trajectories[0].features.row(2) != one.trajectories[0].features.row(2));
 
     // Another seed, other data.
     DatasetSettings other = smallDataset(2);
