@@ -1,3 +1,4 @@
+#include "util/RoundTripNumber.h"
 #include "control/MapFile.h"
 
 #include <charconv>
@@ -17,14 +18,7 @@ constexpr const char* kMagic = "# arco playability map";
 constexpr const char* kCellHeader =
     "force_index,speed_index,contact_force_n,bow_speed_m_per_s,regime,stick_fraction,slip_frequency_hz,jitter,slips_per_period";
 
-std::string number(double x)
-{
-    if (std::isnan(x))
-        return "nan";
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", x);
-    return buffer;
-}
+std::string number(double x) { return roundTripNumber(x); }
 
 class Reader {
 public:

@@ -1,3 +1,4 @@
+#include "util/RoundTripNumber.h"
 #include "learning/DatasetCache.h"
 
 #include <atomic>
@@ -19,14 +20,7 @@ namespace {
 
 constexpr const char* kMagic = "arco training data";
 
-std::string number(double x)
-{
-    if (std::isnan(x))
-        return "nan";
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", x);
-    return buffer;
-}
+std::string number(double x) { return roundTripNumber(x); }
 
 std::string hex64(std::uint64_t x)
 {

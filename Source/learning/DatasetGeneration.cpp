@@ -1,5 +1,7 @@
 #include "learning/DatasetGeneration.h"
 
+#include "util/SplitMix64.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -16,25 +18,7 @@ namespace arco {
 
 namespace {
 
-// A small self-contained generator (SplitMix64) so that the data are identical on every standard
-// library: std::uniform_real_distribution is implementation-defined.
-class Rng {
-public:
-    explicit Rng(std::uint64_t seed) : state_(seed) {}
-    std::uint64_t next()
-    {
-        std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-    std::size_t index(std::size_t n) { return std::min(n - 1, static_cast<std::size_t>(uniform() * static_cast<double>(n))); }
-
-private:
-    std::uint64_t state_;
-};
+using Rng = SplitMix64;
 
 // One independent stream per trajectory, from (seed, index) only: the thread that runs a
 // trajectory cannot change what it draws.

@@ -1,5 +1,7 @@
 #include "learning/Trainer.h"
 
+#include "util/SplitMix64.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,26 +14,7 @@ namespace arco {
 
 namespace {
 
-// SplitMix64: a fixed, library-independent stream (std::shuffle and the std distributions are
-// implementation-defined, and the split must not change with the standard library).
-class SplitMix {
-public:
-    explicit SplitMix(std::uint64_t seed) : state_(seed) {}
-    std::uint64_t next()
-    {
-        std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-    std::size_t below(std::size_t n)  // uniform in [0, n), n >= 1
-    {
-        return std::min(n - 1, static_cast<std::size_t>(static_cast<double>(next() >> 11) * 0x1.0p-53 * static_cast<double>(n)));
-    }
-
-private:
-    std::uint64_t state_;
-};
+using SplitMix = SplitMix64;
 
 // Independent streams for the three uses of the seed, so changing e.g. the batch size cannot
 // change the split or the initialisation.
@@ -46,7 +29,7 @@ template <class T>
 void shuffle(std::vector<T>& v, SplitMix& rng)
 {
     for (std::size_t i = v.size(); i > 1; --i)
-        std::swap(v[i - 1], v[rng.below(i)]);
+        std::swap(v[i - 1], v[rng.index(i)]);
 }
 
 void validate(const TrainingData& data, const TrainingSettings& s)

@@ -12,7 +12,11 @@
 #include <vector>
 
 #include "commands/Commands.h"
+#include "analysis/LearningExperiments.h"
 #include "analysis/Parallel.h"
+#include "commands/ControllerFactory.h"
+#include "control/MapFile.h"
+#include "learning/DatasetCache.h"
 #include "commands/OptionParsing.h"
 #include "diagnostics/StickSlipAnalysis.h"
 #include "control/Episode.h"
@@ -34,7 +38,30 @@ struct BenchOptions {
     double samples = 4e6;
     int repeats = 3;
     bool skipMaps = false;
+    bool skipTraining = false;
 };
+
+struct TrainingBench {
+    double gruFitSeconds = 0.0, mlpFitSeconds = 0.0;
+    int gruEpochs = 0, mlpEpochs = 0;
+};
+
+// One fit of each of the two shipped architectures on the A string's full data set (cached).
+TrainingBench benchTraining()
+{
+    const PlayabilityMap map = loadMap(shippedMapPath('A', "seconds"));
+    const TrainingData data = loadOrGenerate(cacheDirectory(), BowedStringSetup{}, map, DatasetSettings{});
+    TrainingBench b;
+    auto gru = makeModel(Architecture::Gru);
+    const TrainingResult g = trainModel(*gru, data, TrainingSettings{});
+    b.gruFitSeconds = g.seconds;
+    b.gruEpochs = g.epochs;
+    auto mlp = makeModel(Architecture::Mlp);
+    const TrainingResult m = trainModel(*mlp, data, TrainingSettings{});
+    b.mlpFitSeconds = m.seconds;
+    b.mlpEpochs = m.epochs;
+    return b;
+}
 
 double threadCpuSeconds();
 
@@ -200,6 +227,15 @@ int runBench(const BenchOptions& o)
             std::fprintf(stderr, "bench: four periods maps...\n");
         maps = benchMaps();
     }
+    if (!o.json)
+        std::fprintf(stderr, "bench: controller inference...\n");
+    const std::vector<ArchitectureCost> costs = measureArchitectureCosts();
+    TrainingBench training;
+    if (!o.skipTraining) {
+        if (!o.json)
+            std::fprintf(stderr, "bench: training fits...\n");
+        training = benchTraining();
+    }
     constexpr double kStkBowed = 2.9e7;  // STK 4.6.2 waveguide Bowed on these machines (issue anchor)
     if (o.json) {
         nlohmann::json j;
@@ -223,6 +259,15 @@ int runBench(const BenchOptions& o)
                          {"four_periods_maps_seconds", maps.fourMapsSeconds},
                          {"threads", maps.threads},
                          {"target_seconds", 5.0}};
+        for (const ArchitectureCost& c : costs)
+            j["controllers"].push_back({{"architecture", std::string(architectureId(c.architecture))},
+                                        {"parameters", c.parameters},
+                                        {"macs", c.macs},
+                                        {"us_per_step", c.microsecondsPerStep}});
+        if (!o.skipTraining)
+            j["training"] = {{"gru_fit_seconds", training.gruFitSeconds}, {"gru_epochs", training.gruEpochs},
+                             {"mlp_fit_seconds", training.mlpFitSeconds}, {"mlp_epochs", training.mlpEpochs},
+                             {"target_gru_fit_seconds", 5.0}};
         std::printf("%s\n", j.dump(2).c_str());
         return 0;
     }
@@ -238,6 +283,15 @@ int runBench(const BenchOptions& o)
                 BowedStringBatch::kLanes, batch.laneSamplesPerCpuSecond, batch.realTimeFactorPerLane);
     std::printf("\ncontrol loop (lookup, band start on A, one core): %.0f steps/cpu-s, %.1fx real time\n",
                 control.stepsPerCpuSecond, control.realTimeFactor);
+    std::printf("\ncontroller inference, us per control step (target <= 1 us for the GRU; paper, NumPy: 25-132 us):\n");
+    for (const ArchitectureCost& c : costs)
+        std::printf("  %-8s %5d parameters %5ld MACs  %.3f us\n", std::string(architectureId(c.architecture)).c_str(),
+                    c.parameters, c.macs, c.microsecondsPerStep);
+    if (!o.skipTraining)
+        std::printf("training fit on A (15 000 samples, early stopping): GRU %.2f s (%d epochs), MLP %.2f s (%d epochs); "
+                    "target <= 5 s per GRU fit, paper 51 s\n",
+                    training.gruFitSeconds, training.gruEpochs, training.mlpFitSeconds, training.mlpEpochs);
+    std::printf("the 20-seed board's wall time is printed by 'arco reproduce board' (row board.wall_seconds)\n");
     if (!o.skipMaps)
         std::printf("maps (33 x 33, 140 settling periods, %u threads): %.0f cells/s; all four maps in %.2f s (target <= 5 s)\n",
                     maps.threads, maps.cellsPerSecond, maps.fourMapsSeconds);
@@ -253,7 +307,8 @@ void registerBench(CLI::App& app, int& exitCode)
     sub->add_flag("--json", o->json, "Print results as JSON");
     sub->add_option("--samples", o->samples, "Samples per run")->capture_default_str();
     sub->add_option("--repeats", o->repeats, "Runs per string (the best is reported)")->capture_default_str();
-    sub->add_flag("--skip-maps", o->skipMaps, "Skip the map-generation benchmark (~10 s)");
+    sub->add_flag("--skip-maps", o->skipMaps, "Skip the map-generation benchmark");
+    sub->add_flag("--skip-training", o->skipTraining, "Skip the training-fit benchmark");
     sub->callback([o, &exitCode] { exitCode = runBench(*o); });
 }
 
