@@ -140,3 +140,26 @@ TEST_CASE("every shipped controller loads and matches its file name", "[controll
             CHECK(m.provenance.string == s[0]);
         }
 }
+
+#include "learning/models/Mlp.h"
+
+TEST_CASE("an MLP without hidden layers is the affine map of Table 'capacity'", "[controllers][models]")
+{
+    models::Mlp linear(std::vector<int>{});
+    REQUIRE(linear.parameterCount() == kModelOutputs * kModelInputs + kModelOutputs);
+    std::mt19937_64 rng(2);
+    linear.initialise(rng);
+    for (Eigen::Index k = 0; k < linear.parameters().size(); ++k)
+        linear.parameters()[k] = 0.01 * static_cast<double>(k) - 0.05;
+    Eigen::MatrixXd x = Eigen::MatrixXd::Random(5, kModelInputs);
+    const Eigen::MatrixXd y = linear.forward(x);
+    const std::vector<ParameterBlock> blocks = linear.blocks();
+    REQUIRE(blocks.size() == 2);
+    const Eigen::Map<const Eigen::MatrixXd> w(linear.parameters().data() + blocks[0].offset, kModelOutputs, kModelInputs);
+    const Eigen::Map<const Eigen::VectorXd> b(linear.parameters().data() + blocks[1].offset, kModelOutputs);
+    for (Eigen::Index r = 0; r < x.rows(); ++r) {
+        const Eigen::VectorXd expected = w * x.row(r).transpose() + b;
+        CHECK((y.row(r).transpose() - expected).cwiseAbs().maxCoeff() < 1e-14);
+    }
+    CHECK_THROWS(models::Mlp(std::vector<int>{32, 0}));
+}

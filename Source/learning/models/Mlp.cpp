@@ -11,8 +11,10 @@ namespace arco::models {
 
 Mlp::Mlp(std::vector<int> hiddenWidths)
 {
-    if (hiddenWidths.empty())
-        throw std::invalid_argument("Mlp needs at least one hidden layer");
+    // No hidden layer is allowed: the readout alone is the linear map of Table "capacity".
+    for (int width : hiddenWidths)
+        if (width < 1)
+            throw std::invalid_argument("Mlp hidden widths must be positive, got " + std::to_string(width));
     int in = kModelInputs;
     for (std::size_t l = 0; l < hiddenWidths.size(); ++l) {
         const std::string prefix = "layer" + std::to_string(l + 1) + ".";
