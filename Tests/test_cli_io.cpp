@@ -1,6 +1,7 @@
 // Command-line output: files appear complete or not at all, WAV/CSV/JSON carry exactly the numbers
 // they were given, and the report table shows every row.
 
+#include "TempDirectory.h"
 #include "io/AtomicFile.h"
 #include "io/CsvWriter.h"
 #include "io/WavWriter.h"
@@ -38,32 +39,8 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 
 // A fresh directory per test case, removed afterwards, so tests can assert it holds nothing else.
-struct TempDir {
-    fs::path path;
-    TempDir()
-    {
-        static std::atomic<int> counter{0};
-        path = fs::temp_directory_path() /
-               ("arco-cli-io-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1)));
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir()
-    {
-        std::error_code ignored;
-        fs::permissions(path, fs::perms::owner_all, fs::perm_options::add, ignored);
-        fs::remove_all(path, ignored);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    std::vector<std::string> entries() const
-    {
-        std::vector<std::string> names;
-        for (const auto& entry : fs::directory_iterator(path)) names.push_back(entry.path().filename().string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
+struct TempDir : arco::testing::TempDirectory {
+    TempDir() : TempDirectory("cli-io") {}
 };
 
 std::string readFile(const fs::path& path)

@@ -2,6 +2,7 @@
 // complete or not at all, and the map and episode figures put each regime's colour where its
 // cell or step is.
 
+#include "TempDirectory.h"
 #include "plot/Axes.h"
 #include "plot/BitmapFont.h"
 #include "plot/Canvas.h"
@@ -47,30 +48,8 @@ constexpr Rgb kWhite{255, 255, 255};
 constexpr Rgb kBlack{0, 0, 0};
 
 // A fresh directory per test case, removed afterwards, so tests can assert what it holds.
-struct TempDir {
-    fs::path path;
-    TempDir()
-    {
-        static std::atomic<int> counter{0};
-        path = fs::temp_directory_path() /
-               ("arco-plot-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1)));
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir()
-    {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    std::vector<std::string> entries() const
-    {
-        std::vector<std::string> names;
-        for (const auto& entry : fs::directory_iterator(path)) names.push_back(entry.path().filename().string());
-        return names;
-    }
+struct TempDir : arco::testing::TempDirectory {
+    TempDir() : TempDirectory("plot") {}
 };
 
 struct Image {
