@@ -1,0 +1,22 @@
+#pragma once
+// Pieces shared by the `arco reproduce` subcommands, each group of which lives in its own file:
+// ReproduceValidation.cpp, ReproduceControl.cpp and ReproduceLearning.cpp.
+
+#include <string>
+
+#include "analysis/ResultRow.h"
+
+namespace CLI {
+class App;
+}
+
+namespace arco::cli {
+
+// Prints rows as the aligned table, or as the JSON array of {id, quantity, unit, paper, measured, note}.
+void printTable(const ResultTable& rows, bool json);
+
+void registerReproduceValidation(CLI::App& reproduce, int& exitCode);
+void registerReproduceControl(CLI::App& reproduce, int& exitCode);
+void registerReproduceLearning(CLI::App& reproduce, int& exitCode);
+
+} // namespace arco::cli
