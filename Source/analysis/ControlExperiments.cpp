@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "util/Format.h"
 #include "analysis/Parallel.h"
 #include "control/Episode.h"
 #include "control/MapLookupController.h"
@@ -14,13 +15,6 @@ namespace {
 
 constexpr std::array<Regime, 6> kRegimes{Regime::Helmholtz, Regime::MultipleSlipping, Regime::Raucous,
                                          Regime::Subharmonic, Regime::Sticking, Regime::Slipping};
-
-std::string fmt(const char* f, double a, double b = 0.0)
-{
-    char buffer[256];
-    std::snprintf(buffer, sizeof buffer, f, a, b);
-    return buffer;
-}
 
 // Paper section "Playability": the A string, seconds window.
 ResultValue paperCount(char string, const std::string& window, Regime r)
@@ -77,9 +71,9 @@ ResultTable mapCountRows(const std::vector<PlayabilityMap>& maps)
         const std::vector<int> counts = m.regimeCounts();
         for (Regime r : kRegimes) {
             const std::string id = std::string("map.") + m.string + "." + window + "." + std::string(regimeId(r));
-            std::string note = "settle " + fmt("%g", m.window.settle) + ", window " + fmt("%g", m.window.length) + " " + window;
+            std::string note = "settle " + formatText("%g", m.window.settle) + ", window " + formatText("%g", m.window.length) + " " + window;
             if (m.string == 'A' && window == "seconds" && (r == Regime::Sticking || r == Regime::Slipping))
-                note += fmt("; the paper gives 82 for sticking and slipping together (measured %g)",
+                note += formatText("; the paper gives 82 for sticking and slipping together (measured %d)",
                             counts[static_cast<std::size_t>(Regime::Sticking)] + counts[static_cast<std::size_t>(Regime::Slipping)]);
             rows.push_back({id, "cells classified " + std::string(regimeId(r)), "cells", paperCount(m.string, window, r),
                             static_cast<double>(counts[static_cast<std::size_t>(r)]), note});
@@ -105,8 +99,8 @@ ResultTable mapCountRows(const std::vector<PlayabilityMap>& maps)
             const std::string id = std::string("map.") + sec.string + ".mislabeled";
             rows.push_back({id, "cells unplayable in the seconds map but Helmholtz in the periods map", "cells",
                             sec.string == 'A' ? ResultValue(57.0) : ResultValue(std::monostate{}), static_cast<double>(arriving),
-                            fmt("%g from multiple slipping, ", fromMultiple) + fmt("%g from raucous; ", fromRaucous) +
-                                fmt("%g cells leave Helmholtz the other way", leaving) +
+                            formatText("%d from multiple slipping, ", fromMultiple) + formatText("%d from raucous; ", fromRaucous) +
+                                formatText("%d cells leave Helmholtz the other way", leaving) +
                                 (sec.string == 'A' ? " (paper: 27 from multiple, 30 from raucous, 12 leave)" : "")});
         }
     }
@@ -153,7 +147,7 @@ ResultTable baselineRows(const std::array<PlayabilityMap, 4>& lookupMaps, unsign
                                kOpenStrings[static_cast<std::size_t>(j.string)].name + "." +
                                std::string(episodeStartId(j.start));
         const PaperBaseline p = paperBaseline(j.lookup, j.string, j.start);
-        std::string note = fmt("%g steps, final s = %.3f", j.summary.steps, j.summary.finalPosition);
+        std::string note = formatText("%d steps, final s = %.3f", j.summary.steps, j.summary.finalPosition);
         if (!j.summary.completed)
             note += "; the stroke never reached the tip (the paper's dagger: a regime score on such a run is not meaningful)";
         if (p.given && p.completed != j.summary.completed)
@@ -196,11 +190,11 @@ ResultTable ladderRows(const PlayabilityMap& mapA, unsigned threads)
     ResultTable rows;
     for (const Rung& r : rungs) {
         const std::string id = std::string("ladder.") + r.id;
-        const std::string what = fmt("increment x%g, interval %g ms", r.increment, r.intervalMs);
+        const std::string what = formatText("increment x%g, interval %g ms", r.increment, r.intervalMs);
         const double periods = r.intervalMs * 1e-3 * 440.0;
         rows.push_back({id + ".helmholtz", "map lookup from the hot start on A, percent of steps in Helmholtz", "%",
                         r.paperHelmholtz, r.summary.helmholtzPercent,
-                        what + fmt(" (%.1f nominal periods per step)", periods) +
+                        what + formatText(" (%.1f nominal periods per step)", periods) +
                             (r.summary.completed ? "" : "; stroke did not reach the tip")});
         rows.push_back({id + ".steps", "control steps in the stroke", "steps", r.paperSteps,
                         static_cast<double>(r.summary.steps), what});

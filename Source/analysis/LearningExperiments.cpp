@@ -2,27 +2,17 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <random>
 #include <string>
 
+#include "util/Format.h"
 #include "analysis/Parallel.h"
-#include "control/MapLookupController.h"
 #include "learning/NeuralController.h"
-#include "learning/models/Mlp.h"
 
 namespace arco {
 
 namespace {
-
-std::string fmt(const char* f, double a, double b = 0.0)
-{
-    char buffer[256];
-    std::snprintf(buffer, sizeof buffer, f, a, b);
-    return buffer;
-}
 
 ResultValue value(double x) { return std::isfinite(x) ? ResultValue(x) : ResultValue(std::monostate{}); }
 
@@ -47,10 +37,6 @@ constexpr double kDisturb[6][4] = {{71.1, 55.9, 72.2, 64.0}, {83.0, 71.4, 70.9, 
 // Table "completion": strokes reaching the tip of 80 (20 seeds x 4 strings); -1 = not reported.
 constexpr double kCompletion[6][4] = {{80, 70, 80, 77}, {79, 54, 80, 72}, {79, 69, 80, 68},
                                       {-1, -1, -1, -1}, {-1, -1, -1, -1}, {78, 59, 80, 73}};
-// Table "archcost".
-constexpr double kCostParameters[6] = {1378, 1362, 1370, 1410, 1378, 1382};
-constexpr double kCostMacs[6] = {1312, 1258, 1216, 1320, 1280, 1920};
-constexpr double kCostMicroseconds[6] = {25.4, 53.3, 50.9, 80.6, 111.8, 132.3};
 
 double mean(const std::vector<double>& x)
 {
@@ -149,7 +135,7 @@ std::vector<FitEvaluation> runBoard(const std::array<TrainingData, 4>& data, con
 ResultTable boardRows(const std::vector<FitEvaluation>& fits, int seeds)
 {
     ResultTable rows;
-    const std::string seedNote = fmt("%g seeds", seeds) + (seeds < 20 ? " (the paper uses 20)" : "");
+    const std::string seedNote = formatText("%d seeds", seeds) + (seeds < 20 ? " (the paper uses 20)" : "");
     for (Architecture a : kArchitectures) {
         const int ai = architectureIndex(a);
         const std::string arch(architectureId(a));
@@ -186,7 +172,7 @@ ResultTable boardRows(const std::vector<FitEvaluation>& fits, int seeds)
             rows.push_back({"completion." + arch + "." + std::string(episodeStartId(kEpisodeStarts[st])),
                             "strokes reaching the tip", "strokes",
                             paper >= 0 ? ResultValue(paper) : ResultValue(std::monostate{}), static_cast<double>(completed),
-                            fmt("of %g (", runs) + seedNote + " x 4 strings); the paper's are of 80"});
+                            formatText("of %d (", runs) + seedNote + " x 4 strings); the paper's are of 80"});
         }
     }
     return rows;
@@ -200,138 +186,10 @@ ResultTable resultsRows(const std::array<EpisodeSummary, 4>& e, const std::strin
     ResultTable rows;
     for (std::size_t k = 0; k < 4; ++k) {
         const std::string key = "results." + std::string(episodeStartId(kEpisodeStarts[k]));
-        const std::string note = what + (e[k].completed ? "" : fmt("; the stroke did not reach the tip (s = %.3f)", e[k].finalPosition));
+        const std::string note = what + (e[k].completed ? "" : formatText("; the stroke did not reach the tip (s = %.3f)", e[k].finalPosition));
         rows.push_back({key + ".steps", "control steps in the stroke", "steps", kSteps[k], static_cast<double>(e[k].steps), note});
         rows.push_back({key + ".helmholtz", "percent of steps in Helmholtz", "%", kHelmholtz[k], e[k].helmholtzPercent, note});
         rows.push_back({key + ".stick_fraction", "mean stick fraction over the stroke", "", kEta[k], e[k].meanStickFraction, note});
-    }
-    return rows;
-}
-
-namespace {
-
-// In-sample R^2 of a trained model's increments, per output, in physical units.
-std::array<double, 2> inSampleR2(SequenceModel& model, const TrainingResult& fit, const TrainingData& data)
-{
-    std::array<double, 2> residual{}, total{}, sum{};
-    std::size_t n = 0;
-    for (const Trajectory& t : data.trajectories)
-        for (int k = 0; k < 2; ++k)
-            for (Eigen::Index r = 0; r < t.increments.rows(); ++r) {
-                sum[static_cast<std::size_t>(k)] += t.increments(r, k);
-                n += k == 0;
-            }
-    const std::array<double, 2> mean{sum[0] / static_cast<double>(n), sum[1] / static_cast<double>(n)};
-    const ModelScaling scaling = modelScaling(fit.inputs, fit.outputs);
-    for (const Trajectory& t : data.trajectories) {
-        Eigen::MatrixXd x = t.features;
-        for (Eigen::Index r = 0; r < x.rows(); ++r)
-            for (int c = 0; c < kModelInputs; ++c)
-                x(r, c) = (x(r, c) - scaling.inputMean[static_cast<std::size_t>(c)]) / scaling.inputStd[static_cast<std::size_t>(c)];
-        const Eigen::MatrixXd y = model.forward(x);
-        for (Eigen::Index r = 0; r < y.rows(); ++r)
-            for (int k = 0; k < 2; ++k) {
-                const double predicted = y(r, k) * scaling.outputStd[static_cast<std::size_t>(k)] + scaling.outputMean[static_cast<std::size_t>(k)];
-                const double actual = t.increments(r, k);
-                residual[static_cast<std::size_t>(k)] += (actual - predicted) * (actual - predicted);
-                total[static_cast<std::size_t>(k)] += (actual - mean[static_cast<std::size_t>(k)]) * (actual - mean[static_cast<std::size_t>(k)]);
-            }
-    }
-    return {1.0 - residual[0] / total[0], 1.0 - residual[1] / total[1]};
-}
-
-} // namespace
-
-ResultTable capacityRows(const TrainingData& data, const PlayabilityMap& teacherMap, const CapacitySettings& settings,
-                         const std::function<void(const std::string&)>& progress)
-{
-    struct Family {
-        const char* id;
-        const char* name;
-        std::vector<int> widths;
-        bool recall;
-        double paperR2F, paperR2V;
-        std::array<double, 4> paper;
-    };
-    const std::vector<Family> families{
-        {"linear", "linear map", {}, false, 0.585, 0.451, {96.6, 57.1, 11.4, 67.4}},
-        {"mlp32", "MLP 32-32", {32, 32}, false, 0.812, 0.703, {94.8, 89.5, 40.9, 75.8}},
-        {"mlp256", "MLP 256-256-256", {256, 256, 256}, false, 0.815, 0.692, {93.7, 77.9, 42.2, 78.1}},
-        {"recall", "exact recall (the lookup itself)", {}, true, 1.0, 1.0, {96.6, 97.3, 47.7, 73.9}},
-    };
-    ResultTable rows;
-    for (const Family& f : families) {
-        if (progress)
-            progress(f.name);
-        std::array<EpisodeSummary, 4> episodes{};
-        std::array<double, 2> r2{1.0, 1.0};
-        std::string note;
-        if (f.recall) {
-            MapLookupController lookup(teacherMap);
-            episodes = evaluateController(lookup, openString("A"));
-            note = "the labels are the lookup's own increments, so its R^2 is 1 by construction";
-        } else {
-            auto model = std::make_unique<models::Mlp>(f.widths);
-            TrainingSettings s = settings.training;
-            s.seed = settings.seed;
-            if (f.widths.size() == 3)
-                s.maxEpochs = settings.wideMaxEpochs;
-            const TrainingResult fit = trainModel(*model, data, s);
-            r2 = inSampleR2(*model, fit, data);
-            note = fmt("%g parameters, ", model->parameterCount()) + fmt("%g epochs (best %g)", fit.epochs, fit.bestEpoch) +
-                   fmt(", seed %g", static_cast<double>(settings.seed));
-            NeuralController controller(std::move(model), modelScaling(fit.inputs, fit.outputs));
-            episodes = evaluateController(controller, openString("A"));
-        }
-        const std::string key = std::string("capacity.") + f.id;
-        rows.push_back({key + ".r2_force", std::string(f.name) + ": in-sample R^2 of the frog-force increment", "", f.paperR2F,
-                        r2[0], note});
-        rows.push_back({key + ".r2_speed", std::string(f.name) + ": in-sample R^2 of the bow-speed increment", "", f.paperR2V,
-                        r2[1], note});
-        for (std::size_t k = 0; k < 4; ++k)
-            rows.push_back({key + "." + std::string(episodeStartId(kEpisodeStarts[k])),
-                            std::string(f.name) + ": percent of steps in Helmholtz", "%", f.paper[k], episodes[k].helmholtzPercent,
-                            episodes[k].completed ? "" : "stroke did not reach the tip"});
-    }
-    return rows;
-}
-
-std::vector<ArchitectureCost> measureArchitectureCosts(int steps)
-{
-    std::vector<ArchitectureCost> costs;
-    std::mt19937_64 rng(7);
-    std::normal_distribution<double> normal;
-    std::vector<double> inputs(static_cast<std::size_t>(steps) * kModelInputs);
-    for (double& x : inputs)
-        x = normal(rng);
-    for (Architecture a : kArchitectures) {
-        std::unique_ptr<SequenceModel> model = makeModel(a);
-        model->initialise(rng);
-        model->resetState();
-        double out[kModelOutputs];
-        double sink = 0.0;
-        const auto t0 = std::chrono::steady_clock::now();
-        for (int i = 0; i < steps; ++i) {
-            model->step(&inputs[static_cast<std::size_t>(i) * kModelInputs], out);
-            sink += out[0];
-        }
-        const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / steps;
-        costs.push_back({a, model->parameterCount(), model->macsPerStep(), std::isfinite(sink) ? us : std::nan("")});
-    }
-    return costs;
-}
-
-ResultTable costRows(const std::vector<ArchitectureCost>& costs)
-{
-    ResultTable rows;
-    for (const ArchitectureCost& c : costs) {
-        const int ai = architectureIndex(c.architecture);
-        const std::string key = "cost." + std::string(architectureId(c.architecture));
-        rows.push_back({key + ".parameters", "parameters", "", kCostParameters[ai], static_cast<double>(c.parameters), ""});
-        rows.push_back({key + ".macs", "multiply-accumulates per control step", "", kCostMacs[ai], static_cast<double>(c.macs),
-                        "counted from the architecture"});
-        rows.push_back({key + ".us_per_step", "time per control step (inference)", "us", kCostMicroseconds[ai],
-                        c.microsecondsPerStep, "C++/Eigen here, one core; the paper's column is NumPy"});
     }
     return rows;
 }

@@ -1,8 +1,8 @@
 #pragma once
 // The paper's controller experiments as reproduction rows: Table "results" (the feedforward
-// controller's four episodes on A), Table "board" with "disturbstart" and "completion" (six
-// architectures x four strings x N seeds), Table "archcost" (parameters, MACs, time per step) and
-// Table "capacity" (approximator family against fit and closed-loop quality on A).
+// controller's four episodes on A) and Table "board" with "disturbstart" and "completion" (six
+// architectures x four strings x N seeds). Tables "capacity" and "archcost" are in
+// CapacityExperiment.h and ArchitectureCost.h.
 
 #include <array>
 #include <cstdint>
@@ -11,7 +11,6 @@
 
 #include "analysis/ResultRow.h"
 #include "control/Episode.h"
-#include "control/PlayabilityMap.h"
 #include "learning/Architecture.h"
 #include "learning/Trainer.h"
 
@@ -53,25 +52,5 @@ ResultTable boardRows(const std::vector<FitEvaluation>& fits, int seeds);
 
 // results.<start>.steps|helmholtz|stick_fraction for the feedforward controller on A.
 ResultTable resultsRows(const std::array<EpisodeSummary, 4>& episodes, const std::string& what);
-
-// capacity.<family>.r2_force|r2_speed|<start>: the approximator families of Table "capacity" on A
-// (linear map, MLP 32-32, MLP 256^3, exact recall = the lookup that generated the labels).
-struct CapacitySettings {
-    std::uint64_t seed = 1;
-    TrainingSettings training;
-    int wideMaxEpochs = 150;   // the 256^3 network costs ~100x a small one per epoch
-};
-ResultTable capacityRows(const TrainingData& data, const PlayabilityMap& teacherMap, const CapacitySettings& settings = {},
-                         const std::function<void(const std::string&)>& progress = {});
-
-// cost.<arch>.parameters|macs|us_per_step.
-struct ArchitectureCost {
-    Architecture architecture;
-    int parameters;
-    long macs;
-    double microsecondsPerStep;
-};
-std::vector<ArchitectureCost> measureArchitectureCosts(int steps = 200000);
-ResultTable costRows(const std::vector<ArchitectureCost>& costs);
 
 } // namespace arco

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "util/Format.h"
 #include "analysis/FreeVibration.h"
 #include "analysis/HelmholtzBand.h"
 #include "analysis/Invariance.h"
@@ -13,17 +14,6 @@
 namespace arco {
 
 namespace {
-
-// printf into a string; the attribute lets the compiler check every format against its arguments.
-__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...)
-{
-    char buffer[768];
-    va_list args;
-    va_start(args, fmt);
-    std::vsnprintf(buffer, sizeof buffer, fmt, args);
-    va_end(args);
-    return buffer;
-}
 
 double cents(double frequency, double reference) { return 1200.0 * std::log2(frequency / reference); }
 
@@ -77,11 +67,11 @@ ResultTable runValidation(const ValidationProtocol& p, const ProgressCallback& p
         rows.push_back({"scheme.sigma1", "damping sigma1 derived from Q1 = Q2 = 900", "m^2/s", 5.649e-3, scheme.sigma1,
                         "derived in code from Q on modes 1 and 2"});
         rows.push_back({"free.f0", "free-vibration frequency, mode 1", "Hz", 440.00, fv.frequency,
-                        format("scheme's analytic mode-1 eigenvalue %.4f Hz (grid dispersion at lambda = 11/12 puts it "
+                        formatText("scheme's analytic mode-1 eigenvalue %.4f Hz (grid dispersion at lambda = 11/12 puts it "
                                "%.4f Hz below 440); measured from mode-1 zero crossings after a pluck",
                                fv.schemeFrequency, 440.0 - fv.schemeFrequency)});
         rows.push_back({"free.q1", "free-vibration quality factor, mode 1", "", 858.0, fv.q,
-                        format("does not reproduce: target 900, scheme's analytic mode-1 Q %.2f, measured %.2f from the "
+                        formatText("does not reproduce: target 900, scheme's analytic mode-1 Q %.2f, measured %.2f from the "
                                "mode-1 projection; the losses are matched to Q exactly, so nothing in the scheme gives "
                                "858. A bridge-force envelope fit (all modes) gives %.1f",
                                fv.schemeQ, fv.q, fv.bridgeEnvelopeQ)});
@@ -93,14 +83,14 @@ ResultTable runValidation(const ValidationProtocol& p, const ProgressCallback& p
     stage("reference point");
     const SteadyState ref = steady(setupA, 1.5, 0.30, seconds, p);
     const StickSlipMetrics& m = ref.metrics;
-    const std::string where = format("A, F_N = 1.5 N, v_b = 0.30 m/s, beta = 0.1, %.3g s settled, %.3g s window",
+    const std::string where = formatText("A, F_N = 1.5 N, v_b = 0.30 m/s, beta = 0.1, %.3g s settled, %.3g s window",
                                      p.referenceSettleSeconds, p.referenceWindowSeconds);
     rows.push_back({"ref.stick_fraction", "stick fraction eta (ideal 1 - beta = 0.90)", "", 0.892, m.stickFraction, where});
     rows.push_back({"ref.slips_per_period", "slips per nominal period", "", 1.0, m.slipsPerPeriod, where});
     rows.push_back({"ref.jitter", "slip jitter (std / mean of slip intervals)", "", 1e-4, m.jitter,
                     "paper gives an upper bound: below 1e-4"});
     rows.push_back({"ref.slip_frequency", "slip frequency from onset timing", "Hz", 432.4, m.slipFrequency,
-                    format("= fs / %.4f samples: the limit cycle locks to a whole number of samples per period",
+                    formatText("= fs / %.4f samples: the limit cycle locks to a whole number of samples per period",
                            makeStringScheme(setupA.geometry).sampleRate / m.slipFrequency)});
     {
         const double kinematic = 0.30 * m.stickFraction / m.slipFrequency;
@@ -108,7 +98,7 @@ ResultTable runValidation(const ValidationProtocol& p, const ProgressCallback& p
         rows.push_back({"ref.displacement_pp", "bow-point displacement peak to peak", "m", 777e-6,
                         m.displacementPeakToPeak,
                         (matches ? std::string("reproduces; ") : std::string("does not reproduce: ")) +
-                            format("during the stick phase the bow point moves with the bow, so p-p ~ v_b eta / f_slip "
+                            formatText("during the stick phase the bow point moves with the bow, so p-p ~ v_b eta / f_slip "
                                    "= %.1f um, which the measurement matches and 777 um exceeds by %.0f%%",
                                    kinematic * 1e6, (777e-6 / kinematic - 1.0) * 100.0)});
     }
@@ -121,10 +111,10 @@ ResultTable runValidation(const ValidationProtocol& p, const ProgressCallback& p
     const double cents08 = cents(low.metrics.slipFrequency, a.f0);
     const double cents15 = cents(m.slipFrequency, a.f0);
     rows.push_back({"flat.cents_0.8", "flattening at F_N = 0.8 N", "cents", -14.0, cents08,
-                    format("slip frequency %.3f Hz, regime ", low.metrics.slipFrequency) +
+                    formatText("slip frequency %.3f Hz, regime ", low.metrics.slipFrequency) +
                         std::string(regimeId(low.metrics.regime))});
     rows.push_back({"flat.cents_1.5", "flattening at F_N = 1.5 N", "cents", -30.0, cents15,
-                    format("slip frequency %.3f Hz", m.slipFrequency)});
+                    formatText("slip frequency %.3f Hz", m.slipFrequency)});
 
     // 3. The explicit (one-step-lagged) contact never sticks.
     stage("explicit contact sweep");
@@ -146,7 +136,7 @@ ResultTable runValidation(const ValidationProtocol& p, const ProgressCallback& p
             }
         rows.push_back({"explicit.max_stick_fraction", "largest eta of the explicit contact over a force sweep", "",
                         std::monostate{}, best,
-                        format("paper: no stick phase forms at any force; %g forces 0.05-4 N at 0.30 m/s on A, largest "
+                        formatText("paper: no stick phase forms at any force; %g forces 0.05-4 N at 0.30 m/s on A, largest "
                                "eta at %.3g N",
                                static_cast<double>(p.explicitForces), bestForce)});
     }
@@ -191,7 +181,7 @@ ResultTable runValidation(const ValidationProtocol& p, const ProgressCallback& p
         const double force = r.band.middle();
         const double predicted = str.f0 * std::exp2(predictedCents(force / str.impedance) / 1200.0);
         const StickSlipMetrics& mm = r.mid.metrics;
-        const std::string band = format("band %.3f-%.3f N at 0.30 m/s (scan of 80 forces, %g verdict changes), driven at "
+        const std::string band = formatText("band %.3f-%.3f N at 0.30 m/s (scan of 80 forces, %g verdict changes), driven at "
                                         "%.3f N",
                                         r.band.lower, r.band.upper, static_cast<double>(r.band.verdictChanges), force);
         rows.push_back({key + "mid_force", "middle of the Helmholtz band at 0.30 m/s", "N", std::monostate{}, force, band});
@@ -199,11 +189,11 @@ ResultTable runValidation(const ValidationProtocol& p, const ProgressCallback& p
                         band + ", regime " + std::string(regimeId(mm.regime))});
         rows.push_back({key + "slip_error", "slip-frequency error against the flattening prediction", "", 0.0083,
                         (mm.slipFrequency - predicted) / predicted,
-                        format("paper: within 0.83%%; predicted %.3f Hz from A's flattening, linear in F_N/Z; "
+                        formatText("paper: within 0.83%%; predicted %.3f Hz from A's flattening, linear in F_N/Z; "
                                "measured %.3f Hz",
                                predicted, mm.slipFrequency)});
         rows.push_back({key + "jitter", "slip jitter at mid-band", "", 1.5e-14, mm.jitter,
-                        format("paper: 1.2-1.5e-14 across the four strings; %g settling periods", p.midBandSettlePeriods)});
+                        formatText("paper: 1.2-1.5e-14 across the four strings; %g settling periods", p.midBandSettlePeriods)});
     }
 
     // 5. Stopped-position invariance: F5 (1 semitone) against G6 (15) on E.
@@ -214,7 +204,7 @@ ResultTable runValidation(const ValidationProtocol& p, const ProgressCallback& p
         const InvarianceResult inv = stoppedPositionInvariance(e, 1, 15, samples);
         rows.push_back({"invariance.max_abs_diff", "largest |dv_rel|, F5 vs G6 on E, 16 operating points", "m/s", 6.8e-13,
                         inv.maxAbsDifference,
-                        format("%g samples per point (%.3g s at F5); forces 1.5-15 x Z, speeds 0.1-0.4 m/s",
+                        formatText("%g samples per point (%.3g s at F5); forces 1.5-15 x Z, speeds 0.1-0.4 m/s",
                                static_cast<double>(samples), p.invarianceSeconds)});
     }
     stage("done");

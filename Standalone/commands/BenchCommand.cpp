@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "commands/Commands.h"
+#include "analysis/ArchitectureCost.h"
+#include "analysis/CapacityExperiment.h"
 #include "analysis/LearningExperiments.h"
 #include "analysis/Parallel.h"
 #include "commands/ControllerFactory.h"

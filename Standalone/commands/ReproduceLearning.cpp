@@ -13,6 +13,8 @@
 #include "commands/OptionParsing.h"
 #include "commands/ReproduceShared.h"
 #include "report/Progress.h"
+#include "analysis/ArchitectureCost.h"
+#include "analysis/CapacityExperiment.h"
 #include "analysis/LearningExperiments.h"
 #include "control/MapFile.h"
 #include "io/ModelFile.h"
