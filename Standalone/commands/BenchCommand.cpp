@@ -29,6 +29,7 @@
 
 #include <memory>
 
+#include <array>
 #include <chrono>
 
 namespace arco::cli {
@@ -41,7 +42,28 @@ struct BenchOptions {
     int repeats = 3;
     bool skipMaps = false;
     bool skipTraining = false;
+    bool board = false;
+    int boardSeeds = 20;
 };
+
+double wallSeconds();
+
+// The whole `arco reproduce board` at N seeds: data sets (cached), every fit and its episodes.
+double benchBoard(int seeds)
+{
+    const double start = wallSeconds();
+    std::array<TrainingData, 4> data;
+    for (std::size_t k = 0; k < kOpenStrings.size(); ++k) {
+        BowedStringSetup setup;
+        setup.geometry.string = kOpenStrings[k];
+        data[k] = loadOrGenerate(cacheDirectory(), setup, loadMap(shippedMapPath(kOpenStrings[k].name, "seconds")),
+                                 DatasetSettings{});
+    }
+    BoardSettings settings;
+    settings.seeds = seeds;
+    runBoard(data, settings);
+    return wallSeconds() - start;
+}
 
 struct TrainingBench {
     double gruFitSeconds = 0.0, mlpFitSeconds = 0.0;
@@ -210,6 +232,7 @@ int runBench(const BenchOptions& o)
 {
     requireRange("--samples", o.samples, 1e4, 1e9);
     requireRange("--repeats", o.repeats, 1, 100);
+    requireRange("--board-seeds", o.boardSeeds, 1, 1000);
     const auto samples = static_cast<std::size_t>(o.samples);
     std::vector<StringBench> results;
     for (const OpenString& s : kOpenStrings) {
@@ -237,6 +260,12 @@ int runBench(const BenchOptions& o)
         if (!o.json)
             std::fprintf(stderr, "bench: training fits...\n");
         training = benchTraining();
+    }
+    double boardSeconds = 0.0;
+    if (o.board) {
+        if (!o.json)
+            std::fprintf(stderr, "bench: reproduce board at %d seeds (several minutes)...\n", o.boardSeeds);
+        boardSeconds = benchBoard(o.boardSeeds);
     }
     constexpr double kStkBowed = 2.9e7;  // STK 4.6.2 waveguide Bowed on these machines (issue anchor)
     if (o.json) {
@@ -270,6 +299,8 @@ int runBench(const BenchOptions& o)
             j["training"] = {{"gru_fit_seconds", training.gruFitSeconds}, {"gru_epochs", training.gruEpochs},
                              {"mlp_fit_seconds", training.mlpFitSeconds}, {"mlp_epochs", training.mlpEpochs},
                              {"target_gru_fit_seconds", 5.0}};
+        if (o.board)
+            j["board"] = {{"seeds", o.boardSeeds}, {"wall_seconds", boardSeconds}, {"target_seconds", 900.0}};
         std::printf("%s\n", j.dump(2).c_str());
         return 0;
     }
@@ -293,7 +324,11 @@ int runBench(const BenchOptions& o)
         std::printf("training fit on A (15 000 samples, early stopping): GRU %.2f s (%d epochs), MLP %.2f s (%d epochs); "
                     "target <= 5 s per GRU fit, paper 51 s\n",
                     training.gruFitSeconds, training.gruEpochs, training.mlpFitSeconds, training.mlpEpochs);
-    std::printf("the 20-seed board's wall time is printed by 'arco reproduce board' (row board.wall_seconds)\n");
+    if (o.board)
+        std::printf("reproduce board at %d seeds: %.0f s wall on %u threads (target <= 900 s at 20 seeds)\n", o.boardSeeds,
+                    boardSeconds, defaultThreadCount());
+    else
+        std::printf("reproduce board wall time: run 'arco bench --board' (about 7 minutes at 20 seeds)\n");
     if (!o.skipMaps)
         std::printf("maps (33 x 33, 140 settling periods, %u threads): %.0f cells/s; all four maps in %.2f s (target <= 5 s)\n",
                     maps.threads, maps.cellsPerSecond, maps.fourMapsSeconds);
@@ -311,6 +346,8 @@ void registerBench(CLI::App& app, int& exitCode)
     sub->add_option("--repeats", o->repeats, "Runs per string (the best is reported)")->capture_default_str();
     sub->add_flag("--skip-maps", o->skipMaps, "Skip the map-generation benchmark");
     sub->add_flag("--skip-training", o->skipTraining, "Skip the training-fit benchmark");
+    sub->add_flag("--board", o->board, "Also time the whole 'arco reproduce board' (several minutes)");
+    sub->add_option("--board-seeds", o->boardSeeds, "Seeds for --board")->capture_default_str();
     sub->callback([o, &exitCode] { exitCode = runBench(*o); });
 }
 
