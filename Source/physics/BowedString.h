@@ -47,6 +47,8 @@ public:
 
     explicit BowedString(const BowedStringSetup& setup = {});
     // Copies carry the whole state; the time-level pointers are rebased onto the copy's own arrays.
+    // (Pointers rather than level indices, which would make the default copy right: indexing costs
+    // about 6% per sample on the hot path.)
     BowedString(const BowedString& other);
     BowedString& operator=(const BowedString& other);
 

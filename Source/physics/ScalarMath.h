@@ -283,6 +283,30 @@ inline constexpr double kTan5Pi12 = 0x1.ddb3d742c2655p+1;     // 2 + sqrt3 = tan
 // Above this atan(x) rounds to pi/2 anyway; clamping keeps 1/a and a*0 finite for a = inf.
 inline constexpr double kAtanClamp = 0x1p60;
 
+// Which of atan's four reduction ranges |x| falls in (see atan below), selected without branches:
+// the branches would mispredict as the argument wanders across 2 - sqrt3, 1 and 2 + sqrt3.
+struct AtanRange {
+    explicit AtanRange(double x) noexcept
+        // NaN stays NaN through the clamp (std::fmin would not), then takes the first range.
+        : aLane(minKeepNaN(lane(std::fabs(x)), lane(kAtanClamp))), a(value(aLane)),
+          above0(greaterThan(aLane, lane(kTanPi12))), above1(greaterThan(aLane, lane(1.0))),
+          above2(greaterThan(aLane, lane(kTan5Pi12)))
+    {
+    }
+    // The value for this range of four.
+    double pick(double range0, double range1, double range2, double range3) const noexcept
+    {
+        return pickLane(lane(range0), lane(range1), lane(range2), lane(range3));
+    }
+    double pickLane(Lane range0, Lane range1, Lane range2, Lane range3) const noexcept
+    {
+        return value(choose(above2, range3, choose(above1, range2, choose(above0, range1, range0))));
+    }
+    Lane aLane;
+    double a;  // |x|, clamped
+    Mask above0, above1, above2;
+};
+
 } // namespace detail
 
 // e^{-x}, for x >= 0 (the intended domain; any double is accepted: negative x gives e^{|x|}, which
@@ -317,19 +341,12 @@ inline double expNegative(double x) noexcept
 inline double atan(double x) noexcept
 {
     using namespace detail;
-    // NaN stays NaN through the clamp (std::fmin would not), then takes the first range.
-    const Lane aLane = minKeepNaN(lane(std::fabs(x)), lane(kAtanClamp));
-    const double a = value(aLane);
-    const Mask above0 = greaterThan(aLane, lane(kTanPi12));
-    const Mask above1 = greaterThan(aLane, lane(1.0));
-    const Mask above2 = greaterThan(aLane, lane(kTan5Pi12));
-    const auto pickLane = [&](Lane range0, Lane range1, Lane range2, Lane range3) {
-        return value(choose(above2, range3, choose(above1, range2, choose(above0, range1, range0))));
-    };
-    const auto pick = [&](double range0, double range1, double range2, double range3) {
-        return pickLane(lane(range0), lane(range1), lane(range2), lane(range3));
-    };
-    const double p = value(choose(above2, lane(0.0), lane(1.0)));
+    const AtanRange range(x);
+    const Lane aLane = range.aLane;
+    const double a = range.a;
+    const auto pickLane = [&](Lane r0, Lane r1, Lane r2, Lane r3) { return range.pickLane(r0, r1, r2, r3); };
+    const auto pick = [&](double r0, double r1, double r2, double r3) { return range.pick(r0, r1, r2, r3); };
+    const double p = range.pick(1.0, 1.0, 1.0, 0.0);
     const double qHi = pick(0.0, kInvSqrt3Hi, kSqrt3Hi, 1.0);
     const double qLo = pick(0.0, kInvSqrt3Lo, kSqrt3Lo, 0.0);
     const double cHi = pick(0.0, kPiOver6Hi, kPiOver3Hi, kPiOver2Hi);
@@ -420,15 +437,10 @@ inline double expNegativeFast(double x) noexcept
 inline double atanFast(double x) noexcept
 {
     using namespace detail;
-    const Lane aLane = minKeepNaN(lane(std::fabs(x)), lane(kAtanClamp));
-    const double a = value(aLane);
-    const Mask above0 = greaterThan(aLane, lane(kTanPi12));
-    const Mask above1 = greaterThan(aLane, lane(1.0));
-    const Mask above2 = greaterThan(aLane, lane(kTan5Pi12));
-    const auto pick = [&](double range0, double range1, double range2, double range3) {
-        return value(choose(above2, lane(range3), choose(above1, lane(range2), choose(above0, lane(range1), lane(range0)))));
-    };
-    const double p = value(choose(above2, lane(0.0), lane(1.0)));
+    const AtanRange range(x);
+    const double a = range.a;
+    const auto pick = [&](double r0, double r1, double r2, double r3) { return range.pick(r0, r1, r2, r3); };
+    const double p = range.pick(1.0, 1.0, 1.0, 0.0);
     const double q = pick(0.0, kInvSqrt3Hi, kSqrt3Hi, 1.0);
     const double c = pick(0.0, kPiOver6Hi, kPiOver3Hi, kPiOver2Hi);
     const double u = madd(p, a, -q) / madd(q, a, p);

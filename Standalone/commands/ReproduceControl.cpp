@@ -89,6 +89,7 @@ void addControlOptions(CLI::App* sub, ControlOptions& o, bool mapsOption)
     if (mapsOption)
         sub->add_flag("--fresh-maps", o.fresh, "Generate the seconds maps now instead of reading Resources/maps");
 }
+
 } // namespace
 
 void registerReproduceControl(CLI::App& reproduce_, int& exitCode)

@@ -128,6 +128,7 @@ void addLearningOptions(CLI::App* sub, LearningOptions& o)
     sub->add_flag("--quiet", o.quiet, "No progress on stderr");
     sub->add_option("--cache", o.cache, "Dataset cache directory (default $ARCO_CACHE or ~/.cache/arco)");
 }
+
 } // namespace
 
 void registerReproduceLearning(CLI::App& reproduce_, int& exitCode)

@@ -58,6 +58,7 @@ int runValidationCommand(ValidationOptions o)
     printTable(rows, o.json);
     return 0;
 }
+
 } // namespace
 
 void registerReproduceValidation(CLI::App& reproduce_, int& exitCode)
