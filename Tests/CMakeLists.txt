@@ -5,11 +5,29 @@ file(GLOB ARCO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(arco_tests ${ARCO_TEST_SOURCES})
 target_link_libraries(arco_tests PRIVATE arco_cli Catch2::Catch2)
 target_compile_definitions(arco_tests PRIVATE ARCO_TEST_RESOURCES="${PROJECT_SOURCE_DIR}/Resources")
+# A test binary that cannot start must fail the build, not leave ctest with nothing to run
+# (RequireTests.cmake says why). Checked after every link, before Catch's discovery, and by ctest.
+set(ARCO_REQUIRE_TESTS ${CMAKE_COMMAND} -DTEST_EXECUTABLE=$<TARGET_FILE:arco_tests> -P ${CMAKE_CURRENT_SOURCE_DIR}/RequireTests.cmake)
+add_custom_command(TARGET arco_tests POST_BUILD COMMAND ${ARCO_REQUIRE_TESTS} VERBATIM)
 catch_discover_tests(arco_tests)
+add_test(NAME tests.discovered COMMAND ${ARCO_REQUIRE_TESTS})
 
 # The command line is tested end to end too: exit codes, messages, no partial files.
 add_test(NAME cli.end_to_end COMMAND ${CMAKE_COMMAND} -E env ARCO=$<TARGET_FILE:arco>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)
+
+# arco render and arco play end to end; play runs on ALSA's null device through a control plugin
+# built here, so no sound card is needed.
+enable_language(C)
+find_package(ALSA REQUIRED)
+add_library(asound_module_ctl_arco_null MODULE alsa/ctl_null.c)
+target_compile_definitions(asound_module_ctl_arco_null PRIVATE PIC)
+target_link_libraries(asound_module_ctl_arco_null PRIVATE ALSA::ALSA)
+set_target_properties(asound_module_ctl_arco_null PROPERTIES PREFIX "lib" OUTPUT_NAME "asound_module_ctl_arco_null")
+add_dependencies(arco_tests asound_module_ctl_arco_null)
+add_test(NAME cli.render_play COMMAND ${CMAKE_COMMAND} -E env ARCO=$<TARGET_FILE:arco>
+         ARCO_CTL_NULL=$<TARGET_FILE:asound_module_ctl_arco_null> ARCO_SCORES=${PROJECT_SOURCE_DIR}/Resources/scores
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_play.sh)
 
 # The engine's numbers in exact hex, for comparing two builds (scripts/compare-builds.sh).
 add_executable(arco_fingerprint tools/fingerprint.cpp)

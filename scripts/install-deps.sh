@@ -13,6 +13,15 @@ packages=(
   libpng-dev           # PNG plots (maps, episodes)
   libkissfft-dev       # FFT for the cepstral meter (BSD, so the plugin may ship it)
   libsamplerate0-dev   # band-limited variable-ratio resampling of each string to the host rate
+  librtaudio-dev       # arco play: the audio device
+  librtmidi-dev        # arco play --midi-in: MIDI input
+  libasound2-dev       # the tests' ALSA control plugin (arco play on the null device, no sound card)
+  # The plugin (Plugin/; -DARCO_BUILD_PLUGIN=OFF builds without it): Debian's JUCE 7.0.5 (its
+  # juceaide ships in juce-modules-source), the X11 and FreeType headers JUCE builds against (ALSA
+  # above), and, for the headless editor tests, Xvfb and a font.
+  juce-modules-source juce-tools
+  libfreetype-dev libx11-dev libxext-dev libxrandr-dev libxinerama-dev libxcursor-dev libgl-dev
+  xvfb xauth x11-utils fonts-dejavu-core   # x11-utils: xprop
 )
 
 missing=()

@@ -12,8 +12,9 @@
 #include "commands/ControllerFactory.h"
 #include "commands/OptionParsing.h"
 #include "control/Episode.h"
-#include "io/AtomicFile.h"
 #include "io/CsvWriter.h"
+#include "io/OutputSet.h"
+#include "plot/Canvas.h"
 #include "plot/EpisodeFigure.h"
 
 namespace arco::cli {
@@ -34,18 +35,19 @@ struct EpisodeCommandOptions {
     int maxSteps = 400;
 };
 
-void writeSteps(const EpisodeRecord& e, const std::string& path)
+void writeSteps(const EpisodeRecord& e, const AtomicFile& file)
 {
-    CsvWriter csv(path, {"step", "s", "frog_force_n", "contact_force_n", "bow_speed_m_per_s", "overridden", "regime",
-                         "stick_fraction", "slip_frequency_hz", "amplitude_m", "d_frog_force_n", "d_bow_speed_m_per_s"});
+    CsvWriter csv(file, {"step", "s", "frog_force_n", "contact_force_n", "bow_speed_m_per_s", "overridden", "regime",
+                         "stick_fraction", "slip_frequency_hz", "amplitude_m", "d_frog_force_n", "d_bow_speed_m_per_s",
+                         "non_finite_decision"});
     for (const ControlStepRecord& r : e.steps)
         csv.textRow({std::to_string(r.step), formatCsvNumber(r.strokePosition), formatCsvNumber(r.frogForce),
                      formatCsvNumber(r.contactForce), formatCsvNumber(r.bowSpeed), r.overridden ? "1" : "0",
                      std::string(regimeId(r.regime)), formatCsvNumber(r.stickFraction),
                      std::isfinite(r.slipFrequency) ? formatCsvNumber(r.slipFrequency) : "nan",
                      formatCsvNumber(r.amplitude), formatCsvNumber(r.frogForceIncrement),
-                     formatCsvNumber(r.bowSpeedIncrement)});
-    csv.commit();
+                     formatCsvNumber(r.bowSpeedIncrement), r.nonFiniteDecision ? "1" : "0"});
+    csv.close();
 }
 
 int runEpisodeCommand(const EpisodeCommandOptions& o)
@@ -59,11 +61,10 @@ int runEpisodeCommand(const EpisodeCommandOptions& o)
     requireRange("--rate-scale", o.rateScale, 0.01, 100.0);
     requireRange("--alpha-tip", o.alphaTip, 0.0, 1.0);
     requireRange("--max-steps", o.maxSteps, 1, 100000);
-    if (!o.csv.empty())
-        checkWritable(o.csv);
-    if (!o.png.empty())
-        checkWritable(o.png);
-    ControllerChoice choice = makeController(o.controller, setup.geometry.string.name, o.map);
+    OutputSet outputs;
+    AtomicFile* csvFile = o.csv.empty() ? nullptr : &outputs.add("--csv", o.csv);
+    AtomicFile* pngFile = o.png.empty() ? nullptr : &outputs.add("--png", o.png);
+    ControllerChoice choice = makeController(o.controller, setup, o.map);
 
     EpisodeOptions options;
     options.control.stepSeconds = o.stepMs * 1e-3;
@@ -74,31 +75,36 @@ int runEpisodeCommand(const EpisodeCommandOptions& o)
     const EpisodeRecord e = runEpisode(setup, *choice.controller, start, options);
     const EpisodeSummary& s = e.summary;
 
-    if (!o.csv.empty())
-        writeSteps(e, o.csv);
+    if (csvFile)
+        writeSteps(e, *csvFile);
     char title[256];
     std::snprintf(title, sizeof title, "%c string, %s, %s start: %d steps, %.1f%% Helmholtz%s", e.string,
                   choice.description.c_str(), o.start.c_str(), s.steps, s.helmholtzPercent,
                   s.completed ? "" : " (stroke did not reach the tip)");
-    if (!o.png.empty())
-        drawEpisode(e, o.png, title);
+    if (pngFile)
+        writePng(renderEpisode(e, title), *pngFile);
+    outputs.commitAll();
+    std::FILE* report = outputs.reportStream();
 
     if (o.json) {
         nlohmann::json j = {{"steps", s.steps},
                             {"helmholtz_percent", s.helmholtzPercent},
                             {"mean_stick_fraction", s.meanStickFraction},
                             {"completed", s.completed},
-                            {"final_s", s.finalPosition}};
-        std::printf("%s\n", j.dump(2).c_str());
+                            {"final_s", s.finalPosition},
+                            {"non_finite_decisions", s.nonFiniteDecisions}};
+        std::fprintf(report, "%s\n", j.dump(2).c_str());
         return 0;
     }
-    std::printf("%s\n", title);
-    std::printf("  steps                 %d\n", s.steps);
-    std::printf("  Helmholtz             %.1f%% of steps\n", s.helmholtzPercent);
-    std::printf("  mean stick fraction   %.4f\n", s.meanStickFraction);
-    std::printf("  reached the tip       %s (final s = %.3f)\n", s.completed ? "yes" : "no", s.finalPosition);
+    std::fprintf(report, "%s\n", title);
+    std::fprintf(report, "  steps                 %d\n", s.steps);
+    std::fprintf(report, "  Helmholtz             %.1f%% of steps\n", s.helmholtzPercent);
+    std::fprintf(report, "  mean stick fraction   %.4f\n", s.meanStickFraction);
+    std::fprintf(report, "  reached the tip       %s (final s = %.3f)\n", s.completed ? "yes" : "no", s.finalPosition);
+    std::fprintf(report, "  non-finite decisions  %d%s\n", s.nonFiniteDecisions,
+                 s.nonFiniteDecisions ? " (the controller answered NaN or infinity; those steps held their commands)" : "");
     if (!o.csv.empty() || !o.png.empty())
-        std::printf("wrote %s%s%s\n", o.csv.c_str(), (!o.csv.empty() && !o.png.empty()) ? ", " : "", o.png.c_str());
+        std::fprintf(report, "wrote %s%s%s\n", o.csv.c_str(), (!o.csv.empty() && !o.png.empty()) ? ", " : "", o.png.c_str());
     return 0;
 }
 
@@ -115,7 +121,8 @@ void registerEpisode(CLI::App& app, int& exitCode)
     sub->add_option("--map", o->map, "Map for the lookup (default: Resources/maps/<S>-seconds.csv, the shipped map)");
     sub->add_option("--csv", o->csv, "Per-step record");
     sub->add_option("--png", o->png, "Plot: stick fraction and regime, commands, slip frequency per step");
-    sub->add_flag("--json", o->json, "Print {steps, helmholtz_percent, mean_stick_fraction, completed, final_s}");
+    sub->add_flag("--json", o->json,
+                  "Print {steps, helmholtz_percent, mean_stick_fraction, completed, final_s, non_finite_decisions}");
     sub->add_option("--step-ms", o->stepMs, "Control interval Delta t, ms")->capture_default_str();
     sub->add_option("--rate-scale", o->rateScale, "Multiplies both rate limits (0.05 N, 0.012 m/s)")->capture_default_str();
     sub->add_option("--alpha-tip", o->alphaTip, "Transmission factor at the tip")->capture_default_str();
