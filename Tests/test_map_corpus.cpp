@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -179,7 +178,10 @@ TEST_CASE("a corpus of damaged maps: each is rejected naming its line, or loads 
             }
         addShapeMutations(corpus, lines);
         corpus.push_back(swappedAxes(original));
-        corpus.push_back({"CRLF line ends", std::regex_replace(text, std::regex("\n"), "\r\n"), ""});
+        std::string crlf;
+        for (const char c : text)
+            crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+        corpus.push_back({"CRLF line ends", crlf, ""});
 
         // What episode and train do with a map: read it, then check it fits the run.
         const auto load = [&](const std::string& variant) {
@@ -187,9 +189,13 @@ TEST_CASE("a corpus of damaged maps: each is rejected naming its line, or loads 
             requireTeacherMap(m, run, name);
             return formatMap(m);
         };
-        const std::regex line("^" + name + ":[0-9]+: ");
+        // "<name>:<line>: ...", or the fit check's "map '<name>' does not fit".
         const auto where = [&](const std::string& message) {
-            return std::regex_search(message, line) || message.find("map '" + name + "' does not fit") != std::string::npos;
+            const std::size_t digits = name.size() + 1;
+            const std::size_t colon = message.find(": ", digits);
+            const bool namesLine = message.rfind(name + ":", 0) == 0 && colon != std::string::npos && colon > digits &&
+                                   message.substr(digits, colon - digits).find_first_not_of("0123456789") == std::string::npos;
+            return namesLine || message.find("map '" + name + "' does not fit") != std::string::npos;
         };
         const arco::testing::Tally t = arco::testing::runCorpus(corpus, name, text, load, where);
         variants += t.variants;

@@ -2,7 +2,8 @@
 # The engine's tests under AddressSanitizer and UndefinedBehaviorSanitizer, float-cast-overflow
 # included, in a build of their own (build-asan/). Only what the tests link is built (the engine
 # layers, the CLI library, the test binary): not the arco executable, nor any plugin target. The
-# end-to-end CLI test needs the executable and runs in the normal suite (scripts/test.sh).
+# command-line scripts (ctest's cli.*) need the executable and run in the normal suite
+# (scripts/test.sh).
 # Any sanitizer report is fatal (-fno-sanitize-recover=all), so it fails the test that caused it.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -15,4 +16,4 @@ cmake --build "$build" --parallel "$jobs" --target arco_tests
 cd "$build"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
-ctest --output-on-failure --parallel "$jobs" --exclude-regex '^cli\.end_to_end$'
+ctest --output-on-failure --parallel "$jobs" --exclude-regex '^cli\.'

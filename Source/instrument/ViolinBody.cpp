@@ -79,7 +79,10 @@ void ViolinBody::prepare(double sampleRate)
     a1_.fill(0.0);
     a2_.fill(0.0);
     modes_ = 0;
-    for (const BodyMode& mode : violinBodyModes().view()) {
+    // Named, not iterated as violinBodyModes().view(): the table would die before the loop reads
+    // the span into it (AddressSanitizer: stack-use-after-scope).
+    const BodyModeTable table = violinBodyModes();
+    for (const BodyMode& mode : table.view()) {
         if (mode.frequency >= kHighestFractionOfRate * sampleRate)
             continue;
         // RBJ's constant-peak band-pass: bilinear with w0 prewarped, and alpha chosen so that the
