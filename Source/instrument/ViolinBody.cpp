@@ -79,7 +79,9 @@ void ViolinBody::prepare(double sampleRate)
     a1_.fill(0.0);
     a2_.fill(0.0);
     modes_ = 0;
-    const BodyModeTable table = violinBodyModes();  // named: a range-for over a temporary's view would dangle
+    // Named, not iterated as violinBodyModes().view(): the table would die before the loop reads
+    // the span into it (AddressSanitizer: stack-use-after-scope).
+    const BodyModeTable table = violinBodyModes();
     for (const BodyMode& mode : table.view()) {
         if (mode.frequency >= kHighestFractionOfRate * sampleRate)
             continue;
