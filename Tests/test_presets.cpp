@@ -12,6 +12,7 @@
 #include "InstrumentRendering.h"
 #include "instrument/Instrument.h"
 #include "instrument/Preset.h"
+#include "commands/CommonOptions.h"
 
 using namespace arco;
 using namespace arco::testing;
@@ -106,4 +107,42 @@ TEST_CASE("docs/instrument.md lists every parameter with its key", "[presets]")
         INFO(p.key);
         CHECK(doc.find("| `" + std::string(p.key) + "` |") != std::string::npos);
     }
+}
+
+TEST_CASE("a preset chosen on the command line starts at its values, not ramped from the defaults", "[presets]")
+{
+    InstrumentSetup setup;
+    setup.resources = ARCO_TEST_RESOURCES;
+    const double rate = 48000.0;
+    const TimedEvent note[] = {noteOn(0.0, 69), noteOff(0.3, 69)};
+
+    cli::InstrumentChoice choice;
+    choice.preset = std::string(ARCO_TEST_RESOURCES) + "/../presets/sul-ponticello.json";
+    Instrument chosen(setup);
+    chosen.prepare(rate, 256);
+    cli::applyInstrumentChoice(chosen, choice);
+    const std::vector<float> fromChoice = render(chosen, note, 0.4, 256);
+
+    // The reference: the same preset applied as a host would, then half a second of silence (a
+    // whole number of control-grid steps) for its ramps to arrive before the note.
+    Instrument settled(setup);
+    settled.prepare(rate, 256);
+    applyPreset(settled, loadPreset(choice.preset));
+    (void)render(settled, {}, 0.5, 256);
+    const std::vector<float> afterSilence = render(settled, note, 0.4, 256);
+
+    // And what the command line used to do: the note starts while the ramps still run.
+    Instrument ramping(setup);
+    ramping.prepare(rate, 256);
+    applyPreset(ramping, loadPreset(choice.preset));
+    const std::vector<float> whileRamping = render(ramping, note, 0.4, 256);
+
+    REQUIRE(fromChoice.size() == afterSilence.size());
+    double differenceSettled = 0.0, differenceRamping = 0.0;
+    for (std::size_t i = 0; i < fromChoice.size(); ++i) {
+        differenceSettled = std::max(differenceSettled, double(std::fabs(fromChoice[i] - afterSilence[i])));
+        differenceRamping = std::max(differenceRamping, double(std::fabs(fromChoice[i] - whileRamping[i])));
+    }
+    CHECK(differenceSettled < 1e-6);
+    CHECK(differenceRamping > 1e-3);
 }

@@ -104,6 +104,9 @@ void applyInstrumentChoice(Instrument& instrument, const InstrumentChoice& choic
             instrument.setParameter(ParameterId::StringSelect, k);
     if (choice.beta)
         instrument.setParameter(ParameterId::Beta, *choice.beta);
+    // Chosen before anything sounds: start at these values instead of ramping to them from the
+    // defaults over the first notes (the ramps exist to make changes while playing click-free).
+    instrument.reset();
 }
 
 CLI::Option* addNoteOption(CLI::App& command, int& midiNote, const std::string& description)
