@@ -3,12 +3,14 @@
 // accelerates at a until it reaches its speed, at a constant contact force (what the instrument's
 // attack does, AttackMapping.h). Offline (it allocates).
 //
-// The count follows the paper's Guettler section: slips are upward crossings of |v_rel| through a
-// threshold proportional to the instantaneous bow speed (a fixed 1 mm/s chatters while the bow is
-// slow), and Helmholtz motion is established at the first slip from which the next
-// kRegularPeriods slip intervals are all the nominal period within 10% with the string sticking
-// between them (stick fraction above the classifier's 0.35 floor, which rules out free ringing).
+// The count is the paper's Guettler measurement, the same code the Guettler sweep uses
+// (diagnostics/AttackTransient.h): slips are upward crossings of |v_rel| through a threshold
+// proportional to the instantaneous bow speed, and Helmholtz motion is established at the first
+// slip from which the next kRegularPeriods slip intervals are all the nominal period within 10%
+// with the string sticking between them (stick fraction above the classifier's 0.35 floor, which
+// rules out free ringing).
 
+#include "diagnostics/AttackTransient.h"
 #include "instrument/AttackMapping.h"
 
 namespace arco {
@@ -21,7 +23,7 @@ struct AttackOutcome {
     double periodsToHelmholtz = 0.0;  // nominal periods from the first bow movement to that slip
 };
 
-inline constexpr int kRegularPeriods = 6;
+inline constexpr int kRegularPeriods = AttackCriteria{}.regularPeriods;
 
 // `stickThresholdRatio` is the slip threshold as a fraction of the bow speed (the paper: the counts
 // are the same for 0.3, 0.5 and 0.7). Gives up after `periodLimit` nominal periods.

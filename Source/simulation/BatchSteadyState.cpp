@@ -1,13 +1,12 @@
 #include "simulation/BatchSteadyState.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
-#include "simulation/Parallel.h"
+#include "simulation/BatchBlocks.h"
 #include "physics/BowedStringBatch.h"
 
 namespace arco {
@@ -15,6 +14,13 @@ namespace arco {
 namespace {
 
 constexpr std::size_t kLanes = BowedStringBatch::kLanes;
+
+// One worker's window samples, a row per lane.
+struct WindowBuffers {
+    WindowBuffers(std::size_t lanes, const std::vector<double>& row) : relativeVelocity(lanes, row), bowDisplacement(lanes, row) {}
+    std::vector<std::vector<double>> relativeVelocity;
+    std::vector<std::vector<double>> bowDisplacement;
+};
 
 void requireSweepBowing(const HeldBowing& bowing, std::size_t index)
 {
@@ -90,38 +96,17 @@ std::vector<SteadyState> measureSteadyStates(const BowedStringSetup& setup, cons
         throw std::invalid_argument("analysis window shorter than two samples");
 
     std::vector<SteadyState> results(bowings.size());
-    const std::size_t blocks = (bowings.size() + kLanes - 1) / kLanes;
-    if (blocks == 0)
-        return results;
-    if (threads == 0)
-        threads = defaultThreadCount();
-    threads = static_cast<unsigned>(std::min<std::size_t>(threads, blocks));
-
-    // One job per thread, each pulling blocks from a shared counter (load balance: cells differ in
-    // cost) and keeping one batch and one set of window buffers for all of them: a batch costs a
-    // scan of the friction curve and 200 KB, worth amortising over a whole map.
-    std::atomic<std::size_t> nextBlock{0};
-    parallelFor(
-        threads,
-        [&](std::size_t) {
-            const auto batch = std::make_unique<BowedStringBatch>(setup);
-            std::vector<std::vector<double>> relativeVelocity(kLanes, std::vector<double>(shape.windowSamples));
-            std::vector<std::vector<double>> bowDisplacement(kLanes, std::vector<double>(shape.windowSamples));
-            for (std::size_t block = nextBlock++; block < blocks; block = nextBlock++) {
-                const std::size_t first = block * kLanes;
-                const std::size_t count = std::min(kLanes, bowings.size() - first);
-                try {
-                    measureBlock(*batch, bowings.data() + first, count, shape, tolerance, thresholds,
-                                 relativeVelocity, bowDisplacement, results.data() + first);
-                    if (onDone)
-                        onDone(count);
-                } catch (...) {
-                    nextBlock = blocks;  // the other workers stop after their current block
-                    throw;               // parallelFor rethrows the first failure to the caller
-                }
-            }
+    forEachBatchBlock(
+        bowings.size(), threads,
+        [&] {
+            auto batch = std::make_unique<BowedStringBatch>(setup);
+            auto buffers = std::make_unique<WindowBuffers>(kLanes, std::vector<double>(shape.windowSamples));
+            return [&, batch = std::move(batch), buffers = std::move(buffers)](std::size_t first, std::size_t count) {
+                measureBlock(*batch, bowings.data() + first, count, shape, tolerance, thresholds, buffers->relativeVelocity,
+                             buffers->bowDisplacement, results.data() + first);
+            };
         },
-        threads);
+        onDone);
     return results;
 }
 
