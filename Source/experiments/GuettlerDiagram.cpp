@@ -90,6 +90,7 @@ GuettlerSummary summarizeGuettler(const GuettlerDiagram& d)
             ++s.established;
             ratios.push_back(ratio);
             s.worstSlips = std::max(s.worstSlips, cell.slipsBefore);
+            s.fewestSlips = s.fewestSlips < 0 ? cell.slipsBefore : std::min(s.fewestSlips, cell.slipsBefore);
             if (cell.slipsBefore == 0) {
                 ++s.clean;
                 cleanRatios.push_back(ratio);

@@ -64,6 +64,7 @@ struct GuettlerSummary {
     double medianRatio = 0.0;       // median a / F_N over established cells, (m/s^2)/N; NaN if none
     double medianRatioClean = 0.0;  // over clean cells; NaN if none
     int worstSlips = 0;        // most slips before regular triggering among established cells
+    int fewestSlips = -1;      // fewest among established cells; -1 if none establishes
 };
 // Medians of an even count are the mean of the middle two.
 GuettlerSummary summarizeGuettler(const GuettlerDiagram& diagram);

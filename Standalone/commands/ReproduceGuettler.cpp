@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "commands/CommonOptions.h"
@@ -84,8 +86,9 @@ int runGuettler(GuettlerOptions o)
     std::vector<AtomicFile*> figures;
     if (!o.out.empty()) {
         const std::filesystem::path dir(o.out);
-        if (!std::filesystem::exists(dir))
-            std::filesystem::create_directory(dir);
+        std::error_code error;
+        if (!std::filesystem::exists(dir) && !std::filesystem::create_directory(dir, error))
+            throw std::runtime_error("--out: cannot create directory '" + o.out + "': " + error.message());
         cellsFile = &outputs.add("--out (guettler.csv)", dir / "guettler.csv");
         for (const double beta : kGuettlerBetas)
             figures.push_back(&outputs.add("--out", dir / (std::string("guettler-") + guettlerBetaTag(beta) + ".png")));

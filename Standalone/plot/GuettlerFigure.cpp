@@ -21,9 +21,10 @@ constexpr int kPanelGap = 96;
 constexpr int kPanelTop = 118;
 
 // From pale yellow through orange and crimson to near-black violet: a magma-like path whose
-// luminance falls at every step (0.89, 0.63, 0.40, 0.23, 0.13, 0.058, 0.024, 0.005).
-constexpr Rgb kClassColours[kGuettlerClasses] = {{255, 245, 170}, {253, 200, 90}, {245, 145, 50}, {225, 90, 40},
-                                                 {185, 45, 60},   {125, 25, 90},  {70, 15, 90},   {20, 10, 40}};
+// luminance falls at every step (0.89, 0.65, 0.45, 0.29, 0.17, 0.098, 0.052, 0.008), each step at
+// least a factor 1.3, so neighbouring classes stay apart in grey scale.
+constexpr Rgb kClassColours[kGuettlerClasses] = {{255, 245, 170}, {253, 205, 95}, {248, 160, 60}, {232, 110, 45},
+                                                 {205, 65, 60},   {160, 40, 95},  {105, 30, 115}, {28, 16, 48}};
 
 // Cell k spans the midpoints to its neighbours, as in the map figure.
 double cellEdge(double first, double last, int count, int k)
