@@ -2,35 +2,32 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "simulation/BatchSteadyState.h"
 
 namespace arco {
 
-BandScan scanHelmholtzBand(const BowedStringSetup& setup, const BandScanSettings& settings,
-                           const std::function<void()>& onCellDone)
+std::vector<double> geometricForces(double minForce, double maxForce, int count)
 {
-    if (settings.forces < 2 || !(settings.minForce > 0.0) || !(settings.maxForce > settings.minForce))
+    if (count < 2 || !(minForce > 0.0) || !(maxForce > minForce))
         throw std::invalid_argument("band scan needs at least two forces in an increasing positive range");
-    BandScan scan;
-    const int n = settings.forces;
-    const double ratio = std::pow(settings.maxForce / settings.minForce, 1.0 / (n - 1));
-    for (int i = 0; i < n; ++i)
-        scan.forces.push_back(settings.minForce * std::pow(ratio, i));
-    std::vector<HeldBowing> bowings(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-        bowings[static_cast<std::size_t>(i)].force = scan.forces[static_cast<std::size_t>(i)];
-        bowings[static_cast<std::size_t>(i)].speed = settings.speed;
-    }
-    const std::vector<SteadyState> results = measureSteadyStates(setup, bowings, settings.window, {}, {}, settings.threads,
-                                                                 [&](std::size_t count) {
-                                                                     if (onCellDone)
-                                                                         for (std::size_t c = 0; c < count; ++c)
-                                                                             onCellDone();
-                                                                 });
-    for (const SteadyState& r : results)
-        scan.regimes.push_back(r.metrics.regime);
+    const double ratio = std::pow(maxForce / minForce, 1.0 / (count - 1));
+    std::vector<double> forces;
+    for (int i = 0; i < count; ++i)
+        forces.push_back(minForce * std::pow(ratio, i));
+    return forces;
+}
 
+BandScan bandFromVerdicts(std::vector<double> forces, std::vector<Regime> regimes)
+{
+    if (forces.size() != regimes.size())
+        throw std::invalid_argument("bandFromVerdicts: " + std::to_string(forces.size()) + " forces but " +
+                                    std::to_string(regimes.size()) + " verdicts");
+    BandScan scan;
+    scan.forces = std::move(forces);
+    scan.regimes = std::move(regimes);
+    const int n = static_cast<int>(scan.forces.size());
     int bestStart = -1, bestLength = 0;
     for (int i = 0; i < n;) {
         if (scan.regimes[i] != Regime::Helmholtz) {
@@ -52,9 +49,32 @@ BandScan scanHelmholtzBand(const BowedStringSetup& setup, const BandScanSettings
         return scan;
     scan.found = true;
     const int last = bestStart + bestLength - 1;
-    scan.lower = bestStart > 0 ? std::sqrt(scan.forces[bestStart - 1] * scan.forces[bestStart]) : scan.forces[0];
-    scan.upper = last + 1 < n ? std::sqrt(scan.forces[last] * scan.forces[last + 1]) : scan.forces[last];
+    scan.lowerBounded = bestStart > 0;
+    scan.upperBounded = last + 1 < n;
+    scan.lower = scan.lowerBounded ? std::sqrt(scan.forces[bestStart - 1] * scan.forces[bestStart]) : scan.forces[0];
+    scan.upper = scan.upperBounded ? std::sqrt(scan.forces[last] * scan.forces[last + 1]) : scan.forces[last];
     return scan;
+}
+
+BandScan scanHelmholtzBand(const BowedStringSetup& setup, const BandScanSettings& settings,
+                           const std::function<void()>& onCellDone)
+{
+    std::vector<double> forces = geometricForces(settings.minForce, settings.maxForce, settings.forces);
+    std::vector<HeldBowing> bowings(forces.size());
+    for (std::size_t i = 0; i < forces.size(); ++i) {
+        bowings[i].force = forces[i];
+        bowings[i].speed = settings.speed;
+    }
+    const std::vector<SteadyState> results = measureSteadyStates(setup, bowings, settings.window, {}, {}, settings.threads,
+                                                                 [&](std::size_t count) {
+                                                                     if (onCellDone)
+                                                                         for (std::size_t c = 0; c < count; ++c)
+                                                                             onCellDone();
+                                                                 });
+    std::vector<Regime> regimes;
+    for (const SteadyState& r : results)
+        regimes.push_back(r.metrics.regime);
+    return bandFromVerdicts(std::move(forces), std::move(regimes));
 }
 
 } // namespace arco

@@ -25,8 +25,19 @@ struct BandScan {
     double lower = 0.0;       // N, lower edge of the longest run of Helmholtz verdicts
     double upper = 0.0;       // N, upper edge of that run
     int verdictChanges = 0;   // how often the Helmholtz verdict flips along the scan
+    bool lowerBounded = false; // a failing force lies below the run (lower is an edge, not the scan's end)
+    bool upperBounded = false; // a failing force lies above the run
     double middle() const { return 0.5 * (lower + upper); }
 };
+
+// `count` forces from `minForce` to `maxForce` in equal ratios. Throws std::invalid_argument
+// unless count >= 2 and 0 < minForce < maxForce.
+std::vector<double> geometricForces(double minForce, double maxForce, int count);
+
+// The band read off a scan's verdicts (regimes[i] at forces[i], forces increasing): the longest
+// run of Helmholtz verdicts, its edges and the number of verdict changes. Throws
+// std::invalid_argument if the two lengths differ.
+BandScan bandFromVerdicts(std::vector<double> forces, std::vector<Regime> regimes);
 
 // Edges are placed halfway (geometrically) between the last failing and first passing force.
 BandScan scanHelmholtzBand(const BowedStringSetup& setup, const BandScanSettings& settings,
