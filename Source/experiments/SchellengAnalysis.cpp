@@ -50,6 +50,18 @@ double mean(const std::vector<double>& v)
 // log(F beta / (Z v_b)): the log of the constant each point implies.
 double logRatio(const EdgePoint& p) { return std::log(p.force * p.beta / (p.impedance * p.speed)); }
 
+// The fit, or one without coefficients where the data cannot carry it: a coarse scan (--forces)
+// can leave every resolved cell at one crossing count, or on one string.
+template <class Fit>
+LinearFit orEmpty(Fit&& fit)
+{
+    try {
+        return fit();
+    } catch (const std::invalid_argument&) {
+        return {};
+    }
+}
+
 ResultRow row(std::string id, std::string quantity, std::string unit, double paper, double measured, std::string note)
 {
     ResultRow r{std::move(id), std::move(quantity), std::move(unit), {}, {}, std::move(note)};
@@ -124,7 +136,7 @@ LinearFit fitEdgeExponent(const std::vector<SchellengCell>& cells, char string, 
         *points = static_cast<int>(x.size());
     if (x.size() < 3)
         return {};
-    return fitLine(x, y);
+    return orEmpty([&] { return fitLine(x, y); });
 }
 
 std::vector<EdgePoint> minimumPoints(const std::vector<SchellengCell>& cells, bool heldOut, int maxCrossings)
@@ -240,7 +252,11 @@ std::string drift(const std::vector<EdgePoint>& points, double (*regressor)(cons
         x.push_back(regressor(e));
         y.push_back(logRatio(e) - m);
     }
-    const LinearFit fit = fitLine(x, y);
+    const LinearFit fit = orEmpty([&] { return fitLine(x, y); });
+    if (fit.coefficients.empty()) {
+        p = kNaN;
+        return "no fit: the cells do not vary in it";
+    }
     p = tTestTwoSided(fit.coefficients[1] / fit.standardErrors[1], fit.degreesOfFreedom());
     return "slope of log C on it " + signedFixed(fit.coefficients[1], 3) + " +/- " + fixed(fit.standardErrors[1], 3);
 }
@@ -278,7 +294,8 @@ double logImpedance(const EdgePoint& e) { return std::log(e.impedance); }
 double logSpeed(const EdgePoint& e) { return std::log(e.speed); }
 double logBeta(const EdgePoint& e) { return std::log(e.beta); }
 
-void lawRows(ResultTable& rows, const std::vector<SchellengCell>& cells, const ZScalingCheck& zScaling)
+void lawRows(ResultTable& rows, const SchellengProtocol& protocol, const std::vector<SchellengCell>& cells,
+             const ZScalingCheck& zScaling)
 {
     const std::vector<EdgePoint> resolved = minimumPoints(cells, false, kWellResolvedCrossings);
     if (resolved.size() < 6) {
@@ -286,7 +303,12 @@ void lawRows(ResultTable& rows, const std::vector<SchellengCell>& cells, const Z
                            "only " + std::to_string(resolved.size()) + " well-resolved cells; no joint fit"));
         return;
     }
-    const LinearFit joint = fitJointPowerLaw(resolved);
+    const LinearFit joint = orEmpty([&] { return fitJointPowerLaw(resolved); });
+    if (joint.coefficients.empty()) {
+        rows.push_back(row("schelleng.joint.z", "joint fit: exponent of Z in F_min", "", 1.064, kNaN,
+                           "the " + std::to_string(resolved.size()) + " well-resolved cells do not vary in Z, v_b and beta"));
+        return;
+    }
     const ConstantLaw law = fitConstantLaw(resolved);
     const std::string over = "over " + std::to_string(resolved.size()) + " well-resolved cells (paper 33)";
     const auto jointRow = [&](const char* id, const char* what, int k, double paper, double paperSe, double predicted,
@@ -299,13 +321,14 @@ void lawRows(ResultTable& rows, const std::vector<SchellengCell>& cells, const Z
     };
     jointRow("z", "Z", 1, 1.064, 0.073, 2.0,
              ". Not a measurement about strings: Z enters this model only through F_N / Z (docs/scaling.md), so every "
-             "force threshold scales exactly as Z^1 and any departure from 1 here is the force grid (7.2% steps) sampling "
+             "force threshold scales exactly as Z^1 and any departure from 1 here is the force grid, fixed in newtons, sampling "
              "that one function at different offsets on each string (" + std::to_string(zScaling.differing) + " of " +
                  std::to_string(zScaling.verdicts) + " verdicts differ when " + zScaling.reference +
                  "'s cross is bowed on the other strings at forces x Z_other / Z_" + zScaling.reference + ")");
     const std::vector<EdgePoint> aligned = minimumPoints(zScaling.alignedCells, false, kWellResolvedCrossings);
     if (aligned.size() >= 6) {
-        const LinearFit a = fitJointPowerLaw(aligned);
+        const LinearFit a = orEmpty([&] { return fitJointPowerLaw(aligned); });
+        if (!a.coefficients.empty())
         rows.push_back(row("schelleng.joint.z_aligned", "joint fit on a force grid proportional to Z: exponent of Z", "", kNaN,
                            a.coefficients[1],
                            "+/- " + fixed(a.standardErrors[1], 3) + " over " + std::to_string(aligned.size()) +
@@ -318,8 +341,13 @@ void lawRows(ResultTable& rows, const std::vector<SchellengCell>& cells, const Z
     jointRow("beta", "beta", 3, -1.009, 0.082, -2.0, "");
     rows.push_back(row("schelleng.joint.r2", "joint fit: R^2 of log F_min", "", 0.950, joint.rSquared(), over));
 
+    // Where in the step the edge sits is a choice the paper leaves open: at the first passing force
+    // rather than the geometric midpoint, every lower edge is half a step higher.
+    const double halfStep = std::pow(protocol.maxForce / protocol.minForce, 0.5 / (protocol.forces - 1));
     rows.push_back(row("schelleng.C", "C in F_min = C Z v_b / beta", "", 1.112, law.c,
-                       "+/- " + fixed(law.standardError, 3) + " (paper +/- 0.017), geometric mean " + over));
+                       "+/- " + fixed(law.standardError, 3) + " (paper +/- 0.017), geometric mean " + over +
+                           "; edges at the geometric midpoint of the step, at the first passing force instead C = " +
+                           fixed(law.c * halfStep)));
     rows.push_back(row("schelleng.C.se", "standard error of C", "", 0.017, law.standardError, ""));
     rows.push_back(row("schelleng.C.residual_sd", "residual standard deviation of the law", "", 0.084, law.residualSd,
                        "standard deviation of log(F / C Z v_b / beta)"));
@@ -360,10 +388,14 @@ void lawRows(ResultTable& rows, const std::vector<SchellengCell>& cells, const Z
             crossings.push_back(e.crossings);
             errors.push_back(std::fabs(std::exp(logRatio(e)) / law.c - 1.0));
         }
-        const LinearFit slope = fitLine(crossings, errors);
-        rows.push_back(row("schelleng.crossings.error_slope", "slope of the law's |relative error| on a cell's crossings",
-                           "1/crossing", 0.016, slope.coefficients[1],
-                           "t = " + signedFixed(slope.coefficients[1] / slope.standardErrors[1]) + " (paper +3.61)"));
+        const LinearFit slope = orEmpty([&] { return fitLine(crossings, errors); });
+        if (slope.coefficients.empty())
+            rows.push_back(row("schelleng.crossings.error_slope", "slope of the law's |relative error| on a cell's crossings",
+                               "1/crossing", 0.016, kNaN, "no fit: every cell has the same crossing count"));
+        else
+            rows.push_back(row("schelleng.crossings.error_slope", "slope of the law's |relative error| on a cell's crossings",
+                               "1/crossing", 0.016, slope.coefficients[1],
+                               "t = " + signedFixed(slope.coefficients[1] / slope.standardErrors[1]) + " (paper +3.61)"));
     }
 
     const std::vector<EdgePoint> heldOut = minimumPoints(cells, true, 1 << 30);
@@ -408,8 +440,9 @@ void minimumForceRows(ResultTable& rows, const SchellengProtocol& protocol, cons
                            kPaperMinimumForce[k], f, note));
     }
     if (logZ.size() >= 3) {
-        const LinearFit fit = fitLine(logZ, logF);
-        rows.push_back(row("schelleng.fmin.z_exponent", "exponent of Z in those four minima", "", 0.91, fit.coefficients[1],
+        const LinearFit fit = orEmpty([&] { return fitLine(logZ, logF); });
+        if (!fit.coefficients.empty())
+            rows.push_back(row("schelleng.fmin.z_exponent", "exponent of Z in those four minima", "", 0.91, fit.coefficients[1],
                            "+/- " + fixed(fit.standardErrors[1], 2) + " (paper +/- 0.13; Schelleng +2); exactly 1 up to the "
                                                                      "force grid, by the Z-scaling"));
         const auto spread = [](const std::vector<double>& v) {
@@ -430,15 +463,22 @@ ResultTable schellengRows(const SchellengProtocol& protocol, const std::vector<S
     ResultTable rows;
     exponentRows(rows, cells);
     crossingRows(rows, protocol, cells);
-    lawRows(rows, cells, zScaling);
+    lawRows(rows, protocol, cells, zScaling);
     minimumForceRows(rows, protocol, cells);
-    rows.push_back(row("schelleng.z_scaling", std::string("verdicts that differ when ") + zScaling.reference +
-                           "'s cross cells are bowed on the other strings at forces x Z_other / Z_" + zScaling.reference,
-                       "", kNaN, zScaling.differing,
-                       "of " + std::to_string(zScaling.verdicts) + " (" + std::to_string(zScaling.cells) + " cell scans). The paper calls the cause of the Z^1 exponent unidentified; "
-                       "in this model it is algebra: the contact coefficient a = Gamma lambda F_N / (2 Z) is the only place Z "
-                       "enters (one Q, one lambda for every string), so the impedance exponent of every force threshold is "
-                       "exactly 1 and a four-string fit cannot measure it (docs/scaling.md, docs/schelleng.md)"));
+    rows.push_back(row(
+        "schelleng.z_scaling",
+        std::string("verdicts that differ when ") + zScaling.reference +
+            "'s cross cells are bowed on the other strings at forces x Z_other / Z_" + zScaling.reference,
+        "", kNaN, zScaling.differing,
+        "of " + std::to_string(zScaling.verdicts) + " (" + std::to_string(zScaling.cells) +
+            " cell scans). What this implies for the impedance exponent, whose cause the paper calls unidentified: Z "
+            "enters this model only through the contact coefficient a = Gamma lambda F_N / (2 Z), every other "
+            "coefficient being the same on every string (one Q, lambda, N_x and beta), so string S bowed at F is string R "
+            "bowed at F Z_R / Z_S, verdict for verdict. Every force threshold is exactly proportional to Z: the exponent "
+            "is 1 by construction, not a property of strings, and a four-string fit returns 1 plus the error of a force "
+            "grid fixed in newtons (schelleng.joint.z against schelleng.joint.z_aligned). Schelleng's second Z comes "
+            "with the bridge resistance, which rigid terminations leave out; only what breaks the scaling (per-string "
+            "Q, a bridge admittance, bending stiffness) can make the exponent a measurement (docs/schelleng.md)"));
     return rows;
 }
 

@@ -39,7 +39,7 @@ void originLine(Canvas& canvas, const PlotArea& area, double slope, Rgb colour, 
 
 Canvas renderFourStringMaps(const std::array<PlayabilityMap, 4>& maps, const std::array<MapBandEdges, 4>& edges)
 {
-    constexpr int panel = 420, leftRoom = 96, gapX = 150, top = 110, gapY = 140;
+    constexpr int panel = 420, leftRoom = 96, gapX = 150, top = 140, gapY = 140;
     const int width = kMargin + leftRoom + 2 * panel + gapX + kMargin;
     const int legendTop = top + 2 * panel + gapY + 70;  // below the lower panels' tick labels and titles
     const int height = legendTop + 2 * textHeight(kScale) + 30 + kMargin;
@@ -72,8 +72,8 @@ Canvas renderFourStringMaps(const std::array<PlayabilityMap, 4>& maps, const std
         axes.yTicks(niceTicks(area.y, 6));
         axes.xTitle("contact force (N)");
         axes.yTitle("bow speed (m/s)");
-        const std::string title = std::string(1, map.string) + ": a " + formatShort(e.lowerSlope) + ", b " +
-                                  formatShort(e.upperSlope) + " N s/m (" + std::to_string(e.resolvedColumns) + " columns)";
+        const std::string title = std::string(1, map.string) + ": a " + formatFixed(e.lowerSlope, 2) + ", b " +
+                                  formatFixed(e.upperSlope, 2) + " N s/m (" + std::to_string(e.resolvedColumns) + " cols)";
         canvas.text(px, py - textHeight(kScale) - 8, title, ink::text, kScale);
     }
     std::vector<LegendEntry> legend;
@@ -86,7 +86,7 @@ Canvas renderFourStringMaps(const std::array<PlayabilityMap, 4>& maps, const std
 Canvas renderSchellengDiagram(const std::vector<SchellengCell>& cells, double referenceSpeed)
 {
     constexpr int left = kMargin + 110, top = 100, w = 760, h = 560;
-    Canvas canvas(left + w + 250, top + h + 110, ink::background);
+    Canvas canvas(left + w + 280, top + h + 110, ink::background);
     canvas.text(kMargin, kMargin - 8, "Schelleng diagram: band edges against bow-bridge distance", ink::text, kTitleScale);
     canvas.text(kMargin, kMargin - 8 + textHeight(kTitleScale) + 6,
                 "v_b " + formatShort(referenceSpeed) + " m/s. Filled: F_max, thick fit. Open: F_min, thin fit. Dashed: Schelleng",
@@ -139,7 +139,7 @@ Canvas renderSchellengDiagram(const std::vector<SchellengCell>& cells, double re
         canvas.dashedLine(area.columnOf(area.x.min), area.rowOf(y0 + slope * (area.x.min - x0)), area.columnOf(area.x.max),
                           area.rowOf(y0 + slope * (area.x.max - x0)), ink::reference, 2, 8, 6);
     }
-    legend.push_back({"Schelleng -1, -2", ink::reference, Swatch::DashedLine});
+    legend.push_back({"beta^-1, beta^-2", ink::reference, Swatch::DashedLine});
     drawLegend(canvas, left + w + 30, top, legend, 1, kScale);
     return canvas;
 }
