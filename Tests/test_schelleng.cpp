@@ -11,7 +11,7 @@
 #include "experiments/HelmholtzBand.h"
 #include "experiments/LeastSquares.h"
 #include "experiments/MapBandEdges.h"
-#include "experiments/SchellengAnalysis.h"
+#include "experiments/SchellengFits.h"
 #include "experiments/SchellengScan.h"
 #include "util/SplitMix64.h"
 

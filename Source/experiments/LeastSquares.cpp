@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -123,6 +124,23 @@ NestedFTest nestedFTest(const LinearFit& full, double restrictedRss, int restric
     test.f = ((restrictedRss - full.residualSumOfSquares) / restrictions) / (full.residualSumOfSquares / test.denominatorDof);
     test.p = fDistributionUpperTail(test.f, restrictions, test.denominatorDof);
     return test;
+}
+
+double mean(const std::vector<double>& v)
+{
+    double s = 0.0;
+    for (double x : v)
+        s += x;
+    return v.empty() ? std::numeric_limits<double>::quiet_NaN() : s / static_cast<double>(v.size());
+}
+
+double median(std::vector<double> v)
+{
+    if (v.empty())
+        return std::numeric_limits<double>::quiet_NaN();
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 double akaike(double rss, int observations, int parameters)

@@ -2,6 +2,7 @@
 // Ordinary least squares with the usual standard errors, and the few distributions its tests need:
 // what the power-law fits of the Schelleng experiment (log force on log Z, log v_b, log beta) use.
 
+#include <stdexcept>
 #include <vector>
 
 namespace arco {
@@ -41,6 +42,22 @@ struct NestedFTest {
     double p = 0.0;
 };
 NestedFTest nestedFTest(const LinearFit& full, double restrictedRss, int restrictions);
+
+// The fit `fit()` returns, or one without coefficients where the data cannot carry it (too few
+// points, collinear regressors: a coarse scan can leave every cell at one value of a regressor).
+template <class Fit>
+LinearFit fitOrEmpty(Fit&& fit)
+{
+    try {
+        return fit();
+    } catch (const std::invalid_argument&) {
+        return {};
+    }
+}
+
+// Mean and median; NaN for no values.
+double mean(const std::vector<double>& values);
+double median(std::vector<double> values);
 
 // Gaussian-likelihood information criteria up to a shared constant: n ln(RSS/n) + penalty * k.
 double akaike(double rss, int observations, int parameters);

@@ -1,7 +1,7 @@
 #include "experiments/MapBandEdges.h"
 
 #include "experiments/HelmholtzBand.h"
-#include "experiments/SchellengAnalysis.h"
+#include "experiments/SchellengFits.h"
 
 namespace arco {
 

@@ -18,7 +18,7 @@
 #include "commands/ReproduceShared.h"
 #include "control/MapGeneration.h"
 #include "experiments/MapBandEdges.h"
-#include "experiments/SchellengAnalysis.h"
+#include "experiments/SchellengRows.h"
 #include "io/CsvWriter.h"
 #include "io/OutputSet.h"
 #include "physics/StringTable.h"

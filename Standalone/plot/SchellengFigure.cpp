@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "experiments/SchellengAnalysis.h"
+#include "experiments/SchellengFits.h"
 #include "physics/StringTable.h"
 #include "plot/Axes.h"
 #include "plot/BitmapFont.h"

@@ -1,15 +1,11 @@
 #pragma once
-// What the Schelleng scan's band edges say: per-string power-law exponents, the joint fit of the
-// minimum force over Z, v_b and beta, the one-parameter law F_min = C Z v_b / beta with its
-// residual, nested F test and information criteria, the held-out constant, and the rows of
-// `arco reproduce schelleng` (paper value beside measured value).
+// The fits of the Schelleng scan's band edges: per-string power-law exponents, the joint fit of the
+// minimum force over Z, v_b and beta, and the one-parameter law F_min = C Z v_b / beta.
 
-#include <string>
 #include <vector>
 
 #include "diagnostics/Regime.h"
 #include "experiments/LeastSquares.h"
-#include "experiments/ResultRow.h"
 #include "experiments/SchellengScan.h"
 
 namespace arco {
@@ -29,6 +25,9 @@ struct EdgePoint {
 
 // log F = a + p log Z + q log v_b + r log beta; coefficients {a, p, q, r}. Needs five points.
 LinearFit fitJointPowerLaw(const std::vector<EdgePoint>& points);
+
+// log(F beta / (Z v_b)): the log of the constant C one point implies.
+double logConstant(const EdgePoint& point);
 
 // F = C Z v_b / beta fitted in logarithms: C is the geometric mean of F beta / (Z v_b).
 struct ConstantLaw {
@@ -54,8 +53,5 @@ LinearFit fitEdgeExponent(const std::vector<SchellengCell>& cells, char string, 
 
 // The minimum-force points of the selected cells (those with a bounded lower edge).
 std::vector<EdgePoint> minimumPoints(const std::vector<SchellengCell>& cells, bool heldOut, int maxCrossings);
-
-ResultTable schellengRows(const SchellengProtocol& protocol, const std::vector<SchellengCell>& cells,
-                          const ZScalingCheck& zScaling);
 
 } // namespace arco

@@ -1,11 +1,10 @@
-#include "experiments/SchellengAnalysis.h"
+#include "experiments/SchellengRows.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <stdexcept>
 #include <string>
 
 #include "physics/StringTable.h"
@@ -30,38 +29,6 @@ std::string signedFixed(double v, int decimals = 2)
     return buffer;
 }
 
-double median(std::vector<double> v)
-{
-    if (v.empty())
-        return kNaN;
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double mean(const std::vector<double>& v)
-{
-    double s = 0.0;
-    for (double x : v)
-        s += x;
-    return v.empty() ? kNaN : s / static_cast<double>(v.size());
-}
-
-// log(F beta / (Z v_b)): the log of the constant each point implies.
-double logRatio(const EdgePoint& p) { return std::log(p.force * p.beta / (p.impedance * p.speed)); }
-
-// The fit, or one without coefficients where the data cannot carry it: a coarse scan (--forces)
-// can leave every resolved cell at one crossing count, or on one string.
-template <class Fit>
-LinearFit orEmpty(Fit&& fit)
-{
-    try {
-        return fit();
-    } catch (const std::invalid_argument&) {
-        return {};
-    }
-}
-
 ResultRow row(std::string id, std::string quantity, std::string unit, double paper, double measured, std::string note)
 {
     ResultRow r{std::move(id), std::move(quantity), std::move(unit), {}, {}, std::move(note)};
@@ -71,87 +38,6 @@ ResultRow row(std::string id, std::string quantity, std::string unit, double pap
         r.measured = measured;
     return r;
 }
-
-} // namespace
-
-LinearFit fitJointPowerLaw(const std::vector<EdgePoint>& points)
-{
-    std::vector<double> ones, z, v, b, y;
-    for (const EdgePoint& p : points) {
-        ones.push_back(1.0);
-        z.push_back(std::log(p.impedance));
-        v.push_back(std::log(p.speed));
-        b.push_back(std::log(p.beta));
-        y.push_back(std::log(p.force));
-    }
-    return fitLinear({ones, z, v, b}, y);
-}
-
-ConstantLaw fitConstantLaw(const std::vector<EdgePoint>& points)
-{
-    if (points.size() < 2)
-        throw std::invalid_argument("fitConstantLaw: needs at least two points, got " + std::to_string(points.size()));
-    std::vector<double> r;
-    for (const EdgePoint& p : points)
-        r.push_back(logRatio(p));
-    const double m = mean(r);
-    ConstantLaw law;
-    law.points = static_cast<int>(r.size());
-    for (double x : r)
-        law.residualSumOfSquares += (x - m) * (x - m);
-    law.residualSd = std::sqrt(law.residualSumOfSquares / (law.points - 1));
-    law.c = std::exp(m);
-    law.standardError = law.c * law.residualSd / std::sqrt(static_cast<double>(law.points));
-    std::vector<double> errors;
-    for (double x : r)
-        errors.push_back(std::fabs(std::exp(x - m) - 1.0));
-    law.medianError = median(errors);
-    return law;
-}
-
-bool edgeOf(const SchellengCell& cell, BandEdge edge, double& force)
-{
-    if (!cell.band.found)
-        return false;
-    if (edge == BandEdge::Minimum) {
-        force = cell.band.lower;
-        return cell.band.lowerBounded;
-    }
-    force = cell.band.upper;
-    return cell.band.upperBounded;
-}
-
-LinearFit fitEdgeExponent(const std::vector<SchellengCell>& cells, char string, BandEdge edge, CellAxis axis, int* points)
-{
-    std::vector<double> x, y;
-    for (const SchellengCell& c : cells) {
-        double f = 0.0;
-        const bool onAxis = axis == CellAxis::Beta ? c.onBetaAxis : c.onSpeedAxis;
-        if (c.string != string || !onAxis || !edgeOf(c, edge, f))
-            continue;
-        x.push_back(std::log(axis == CellAxis::Beta ? c.beta : c.speed));
-        y.push_back(std::log(f));
-    }
-    if (points)
-        *points = static_cast<int>(x.size());
-    if (x.size() < 3)
-        return {};
-    return orEmpty([&] { return fitLine(x, y); });
-}
-
-std::vector<EdgePoint> minimumPoints(const std::vector<SchellengCell>& cells, bool heldOut, int maxCrossings)
-{
-    std::vector<EdgePoint> points;
-    for (const SchellengCell& c : cells) {
-        double f = 0.0;
-        if (c.heldOut != heldOut || c.band.verdictChanges > maxCrossings || !edgeOf(c, BandEdge::Minimum, f))
-            continue;
-        points.push_back({c.impedance, c.speed, c.beta, f, c.band.verdictChanges, c.string});
-    }
-    return points;
-}
-
-namespace {
 
 // Table "schelleng": exponent (paper) and its standard error, per string, edge and axis.
 struct PaperExponent {
@@ -245,14 +131,14 @@ std::string drift(const std::vector<EdgePoint>& points, double (*regressor)(cons
     const double m = mean([&] {
         std::vector<double> r;
         for (const EdgePoint& e : points)
-            r.push_back(logRatio(e));
+            r.push_back(logConstant(e));
         return r;
     }());
     for (const EdgePoint& e : points) {
         x.push_back(regressor(e));
-        y.push_back(logRatio(e) - m);
+        y.push_back(logConstant(e) - m);
     }
-    const LinearFit fit = orEmpty([&] { return fitLine(x, y); });
+    const LinearFit fit = fitOrEmpty([&] { return fitLine(x, y); });
     if (fit.coefficients.empty()) {
         p = kNaN;
         return "no fit: the cells do not vary in it";
@@ -266,7 +152,7 @@ double stringAnovaP(const std::vector<EdgePoint>& points)
 {
     std::vector<double> all;
     for (const EdgePoint& e : points)
-        all.push_back(logRatio(e));
+        all.push_back(logConstant(e));
     const double grand = mean(all);
     double between = 0.0, within = 0.0;
     int groups = 0;
@@ -274,7 +160,7 @@ double stringAnovaP(const std::vector<EdgePoint>& points)
         std::vector<double> g;
         for (const EdgePoint& e : points)
             if (e.string == s.name)
-                g.push_back(logRatio(e));
+                g.push_back(logConstant(e));
         if (g.empty())
             continue;
         ++groups;
@@ -303,7 +189,7 @@ void lawRows(ResultTable& rows, const SchellengProtocol& protocol, const std::ve
                            "only " + std::to_string(resolved.size()) + " well-resolved cells; no joint fit"));
         return;
     }
-    const LinearFit joint = orEmpty([&] { return fitJointPowerLaw(resolved); });
+    const LinearFit joint = fitOrEmpty([&] { return fitJointPowerLaw(resolved); });
     if (joint.coefficients.empty()) {
         rows.push_back(row("schelleng.joint.z", "joint fit: exponent of Z in F_min", "", 1.064, kNaN,
                            "the " + std::to_string(resolved.size()) + " well-resolved cells do not vary in Z, v_b and beta"));
@@ -327,7 +213,7 @@ void lawRows(ResultTable& rows, const SchellengProtocol& protocol, const std::ve
                  "'s cross is bowed on the other strings at forces x Z_other / Z_" + zScaling.reference + ")");
     const std::vector<EdgePoint> aligned = minimumPoints(zScaling.alignedCells, false, kWellResolvedCrossings);
     if (aligned.size() >= 6) {
-        const LinearFit a = orEmpty([&] { return fitJointPowerLaw(aligned); });
+        const LinearFit a = fitOrEmpty([&] { return fitJointPowerLaw(aligned); });
         if (!a.coefficients.empty())
         rows.push_back(row("schelleng.joint.z_aligned", "joint fit on a force grid proportional to Z: exponent of Z", "", kNaN,
                            a.coefficients[1],
@@ -386,9 +272,9 @@ void lawRows(ResultTable& rows, const SchellengProtocol& protocol, const std::ve
         std::vector<double> crossings, errors;
         for (const EdgePoint& e : all) {
             crossings.push_back(e.crossings);
-            errors.push_back(std::fabs(std::exp(logRatio(e)) / law.c - 1.0));
+            errors.push_back(std::fabs(std::exp(logConstant(e)) / law.c - 1.0));
         }
-        const LinearFit slope = orEmpty([&] { return fitLine(crossings, errors); });
+        const LinearFit slope = fitOrEmpty([&] { return fitLine(crossings, errors); });
         if (slope.coefficients.empty())
             rows.push_back(row("schelleng.crossings.error_slope", "slope of the law's |relative error| on a cell's crossings",
                                "1/crossing", 0.016, kNaN, "no fit: every cell has the same crossing count"));
@@ -440,7 +326,7 @@ void minimumForceRows(ResultTable& rows, const SchellengProtocol& protocol, cons
                            kPaperMinimumForce[k], f, note));
     }
     if (logZ.size() >= 3) {
-        const LinearFit fit = orEmpty([&] { return fitLine(logZ, logF); });
+        const LinearFit fit = fitOrEmpty([&] { return fitLine(logZ, logF); });
         if (!fit.coefficients.empty())
             rows.push_back(row("schelleng.fmin.z_exponent", "exponent of Z in those four minima", "", 0.91, fit.coefficients[1],
                            "+/- " + fixed(fit.standardErrors[1], 2) + " (paper +/- 0.13; Schelleng +2); exactly 1 up to the "
