@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -13,6 +14,9 @@
 #include "experiments/MapBandEdges.h"
 #include "experiments/SchellengFits.h"
 #include "experiments/SchellengScan.h"
+#include "physics/StringTable.h"
+#include "plot/Palette.h"
+#include "plot/SchellengFigure.h"
 #include "util/SplitMix64.h"
 
 using namespace arco;
@@ -237,4 +241,85 @@ TEST_CASE("map band edges: lines through the origin fitted to clean columns", "[
     CHECK_FALSE(edges.columns[3].resolved);
     CHECK(edges.lowerSlope == Approx(2.0).epsilon(0.15));
     CHECK(edges.upperSlope == Approx(7.0).epsilon(0.15));
+}
+
+namespace {
+
+// Pixels of one colour: legends carry every colour too, so the tests compare counts with and
+// without data rather than ask whether a colour appears at all.
+int pixelsOf(const arco::cli::Canvas& canvas, arco::cli::Rgb colour)
+{
+    int n = 0;
+    for (int y = 0; y < canvas.height(); ++y)
+        for (int x = 0; x < canvas.width(); ++x)
+            n += canvas.pixel(x, y) == colour;
+    return n;
+}
+
+std::array<PlayabilityMap, 4> syntheticMaps(bool withBand)
+{
+    std::array<PlayabilityMap, 4> maps;
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+        PlayabilityMap& map = maps[k];
+        map.string = kOpenStrings[k].name;
+        map.grid.forces = 12;
+        map.grid.speeds = 6;
+        map.cells.assign(static_cast<std::size_t>(map.grid.cellCount()), MapCell{});
+        for (int i = 0; i < map.grid.forces; ++i)
+            for (int j = 0; j < map.grid.speeds; ++j) {
+                const double f = map.grid.force(i), v = map.grid.speed(j);
+                const bool band = withBand && f > 2.0 * v && f < 8.0 * v;
+                map.at(i, j).regime = band ? Regime::Helmholtz : Regime::MultipleSlipping;
+            }
+    }
+    return maps;
+}
+
+std::vector<SchellengCell> syntheticBetaAxis(bool withBand)
+{
+    std::vector<SchellengCell> cells;
+    const std::vector<double> forces = geometricForces(0.04, 10.0, 80);
+    for (const OpenString& s : kOpenStrings)
+        for (double beta : {0.07, 0.10, 0.14, 0.17}) {
+            SchellengCell c;
+            c.string = s.name;
+            c.impedance = s.impedance;
+            c.beta = beta;
+            c.speed = 0.3;
+            c.onBetaAxis = true;
+            std::vector<Regime> regimes;
+            for (double f : forces) {
+                const bool band = withBand && f > 3.0 * s.impedance * 0.3 / beta && f < 2.5 * 0.3 / beta;
+                regimes.push_back(band ? Regime::Helmholtz : Regime::Raucous);
+            }
+            c.band = bandFromVerdicts(forces, regimes);
+            cells.push_back(c);
+        }
+    return cells;
+}
+
+} // namespace
+
+TEST_CASE("the Schelleng figures draw the maps, the fitted lines and every string's edges", "[schelleng]")
+{
+    using namespace arco::cli;
+    const auto render = [](bool withBand) {
+        std::array<PlayabilityMap, 4> maps = syntheticMaps(withBand);
+        std::array<MapBandEdges, 4> edges;
+        for (std::size_t k = 0; k < maps.size(); ++k)
+            edges[k] = mapBandEdges(maps[k]);
+        return renderFourStringMaps(maps, edges);
+    };
+    const Canvas banded = render(true), bare = render(false);
+    CHECK(pixelsOf(banded, regimeColour(Regime::Helmholtz)) > pixelsOf(bare, regimeColour(Regime::Helmholtz)) + 10000);
+    CHECK(pixelsOf(bare, ink::primaryLine) == 0);   // no band, no fitted lines
+    CHECK(pixelsOf(banded, ink::primaryLine) > 1000);
+    std::array<PlayabilityMap, 4> broken = syntheticMaps(true);
+    broken[2].cells.pop_back();
+    CHECK_THROWS_AS(renderFourStringMaps(broken, {}), std::invalid_argument);
+
+    const Canvas diagram = renderSchellengDiagram(syntheticBetaAxis(true), 0.3);
+    const Canvas empty = renderSchellengDiagram(syntheticBetaAxis(false), 0.3);
+    for (Rgb colour : {Rgb{31, 90, 170}, Rgb{214, 110, 0}, Rgb{0, 120, 110}, Rgb{170, 40, 120}})  // G D A E
+        CHECK(pixelsOf(diagram, colour) > pixelsOf(empty, colour) + 500);
 }

@@ -122,7 +122,7 @@ void crossingRows(ResultTable& rows, const SchellengProtocol& protocol, const st
     rows.push_back(row("schelleng.crossings.beta_far", "median verdict changes at the largest beta", "", 7, median(far),
                        "beta " + fixed(farthest, 2) + ", four strings"));
     rows.push_back(row("schelleng.resolved_cells", "cells of the cross with at most 4 verdict changes", "", 33, resolved,
-                       "the cells the joint fit and the law use (those with a bounded lower edge)"));
+                       "the joint fit and the law use those of them with a bounded lower edge"));
 }
 
 std::string drift(const std::vector<EdgePoint>& points, double (*regressor)(const EdgePoint&), double& p)
