@@ -38,6 +38,17 @@ std::vector<EdgePoint> syntheticEdges(double c, double p, double q, double r, do
     return points;
 }
 
+// Fills the map's cells: Helmholtz where low v_b < F < high v_b, `outside` elsewhere.
+void fillBand(PlayabilityMap& map, double low, double high, Regime outside)
+{
+    map.cells.assign(static_cast<std::size_t>(map.grid.cellCount()), MapCell{});
+    for (int i = 0; i < map.grid.forces; ++i)
+        for (int j = 0; j < map.grid.speeds; ++j) {
+            const double f = map.grid.force(i), v = map.grid.speed(j);
+            map.at(i, j).regime = f > low * v && f < high * v ? Regime::Helmholtz : outside;
+        }
+}
+
 } // namespace
 
 TEST_CASE("the joint fit recovers known exponents from synthetic edges", "[schelleng]")
@@ -225,12 +236,7 @@ TEST_CASE("map band edges: lines through the origin fitted to clean columns", "[
     map.grid.speeds = 5;
     map.grid.speedMin = 0.1;
     map.grid.speedMax = 0.5;
-    map.cells.assign(static_cast<std::size_t>(map.grid.cellCount()), MapCell{});
-    for (int i = 0; i < map.grid.forces; ++i)
-        for (int j = 0; j < map.grid.speeds; ++j) {
-            const double f = map.grid.force(i), v = map.grid.speed(j);
-            map.at(i, j).regime = f > 2.0 * v && f < 7.0 * v ? Regime::Helmholtz : Regime::Raucous;
-        }
+    fillBand(map, 2.0, 7.0, Regime::Raucous);
     map.at(35, 4).regime = Regime::Helmholtz;  // an island above the fastest column's band: 4 crossings, kept
     map.at(36, 3).regime = Regime::Helmholtz;  // islands in the next column: 6 crossings, not resolved
     map.at(38, 3).regime = Regime::Helmholtz;
@@ -264,13 +270,7 @@ std::array<PlayabilityMap, 4> syntheticMaps(bool withBand)
         map.string = kOpenStrings[k].name;
         map.grid.forces = 12;
         map.grid.speeds = 6;
-        map.cells.assign(static_cast<std::size_t>(map.grid.cellCount()), MapCell{});
-        for (int i = 0; i < map.grid.forces; ++i)
-            for (int j = 0; j < map.grid.speeds; ++j) {
-                const double f = map.grid.force(i), v = map.grid.speed(j);
-                const bool band = withBand && f > 2.0 * v && f < 8.0 * v;
-                map.at(i, j).regime = band ? Regime::Helmholtz : Regime::MultipleSlipping;
-            }
+        fillBand(map, 2.0, withBand ? 8.0 : 0.0, Regime::MultipleSlipping);
     }
     return maps;
 }
