@@ -19,6 +19,7 @@ void registerReproduce(CLI::App& app, int& exitCode)
     registerReproduceControl(*reproduce, exitCode);
     registerReproduceLearning(*reproduce, exitCode);
     registerReproduceGuettler(*reproduce, exitCode);
+    registerReproduceSchelleng(*reproduce, exitCode);
 }
 
 } // namespace arco::cli

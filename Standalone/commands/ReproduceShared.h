@@ -19,5 +19,6 @@ void registerReproduceValidation(CLI::App& reproduce, int& exitCode);
 void registerReproduceControl(CLI::App& reproduce, int& exitCode);
 void registerReproduceLearning(CLI::App& reproduce, int& exitCode);
 void registerReproduceGuettler(CLI::App& reproduce, int& exitCode);
+void registerReproduceSchelleng(CLI::App& reproduce, int& exitCode);
 
 } // namespace arco::cli
