@@ -5,7 +5,10 @@
 
 namespace arco {
 
-MapLookupController::MapLookupController(const PlayabilityMap& map)
+MapLookupController::MapLookupController(const PlayabilityMap& map, LookupMetric metric)
+    : metric_(metric),
+      forceSpacing_(map.grid.forces > 1 ? (map.grid.forceMax - map.grid.forceMin) / (map.grid.forces - 1) : 1.0),
+      speedSpacing_(map.grid.speeds > 1 ? (map.grid.speedMax - map.grid.speedMin) / (map.grid.speeds - 1) : 1.0)
 {
     for (int i = 0; i < map.grid.forces; ++i)
         for (int j = 0; j < map.grid.speeds; ++j)
@@ -19,8 +22,9 @@ bool MapLookupController::target(double s, double frogForce, double bowSpeed, co
     const double alpha = 1.0 - (1.0 - settings.alphaTip) * s;
     if (!(alpha > 0.0))
         return false;
-    const double forceUnit = 1.0 / settings.maxFrogForceStep;
-    const double speedUnit = 1.0 / settings.maxBowSpeedStep;
+    const bool steps = metric_ == LookupMetric::ControlSteps;
+    const double forceUnit = 1.0 / (steps ? settings.maxFrogForceStep : forceSpacing_);
+    const double speedUnit = 1.0 / (steps ? settings.maxBowSpeedStep : speedSpacing_);
     double best = std::numeric_limits<double>::infinity();
     bool found = false;
     for (const Pair& p : helmholtz_) {

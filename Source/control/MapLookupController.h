@@ -4,7 +4,9 @@
 // stroke position s its cells sit at F_frog = F_N / alpha(s): the contact-force map rescaled.
 //
 // "Nearest" is measured in control steps: each axis is divided by its rate limit, so the target is
-// the Helmholtz pair the rate-limited loop can reach soonest (Euclidean in those units). Pairs
+// the Helmholtz pair the rate-limited loop can reach soonest (Euclidean in those units). The paper
+// does not say; GridCells (each axis divided by its grid spacing) is the other natural reading and
+// is kept for the measurement in docs/maps.md. Training labels always use ControlSteps. Pairs
 // outside the string's command box are not candidates. With no candidate the commands are held.
 
 #include <vector>
@@ -14,9 +16,11 @@
 
 namespace arco {
 
+enum class LookupMetric { ControlSteps, GridCells };
+
 class MapLookupController final : public BowController {
 public:
-    explicit MapLookupController(const PlayabilityMap& map);
+    explicit MapLookupController(const PlayabilityMap& map, LookupMetric metric = LookupMetric::ControlSteps);
 
     ControlIncrement decide(const ControlFeatures& features, const ControlContext& context) override;
 
@@ -31,6 +35,8 @@ private:
         double bowSpeed;
     };
     std::vector<Pair> helmholtz_;  // built once; decide() only reads it
+    LookupMetric metric_;
+    double forceSpacing_, speedSpacing_;  // the map's grid steps, for GridCells
 };
 
 // The paper's "inputs frozen" ablation: the wrapped controller sees chosen features pinned at

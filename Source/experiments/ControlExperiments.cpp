@@ -107,7 +107,8 @@ ResultTable mapCountRows(const std::vector<PlayabilityMap>& maps)
     return rows;
 }
 
-ResultTable baselineRows(const std::array<PlayabilityMap, 4>& lookupMaps, unsigned threads, const ProgressCallback& progress)
+ResultTable baselineRows(const std::array<PlayabilityMap, 4>& lookupMaps, unsigned threads, const ProgressCallback& progress,
+                         LookupMetric metric)
 {
     struct Job {
         bool lookup;
@@ -128,7 +129,7 @@ ResultTable baselineRows(const std::array<PlayabilityMap, 4>& lookupMaps, unsign
             BowedStringSetup setup;
             setup.geometry.string = kOpenStrings[static_cast<std::size_t>(j.string)];
             if (j.lookup) {
-                MapLookupController c(lookupMaps[static_cast<std::size_t>(j.string)]);
+                MapLookupController c(lookupMaps[static_cast<std::size_t>(j.string)], metric);
                 j.summary = runEpisode(setup, c, j.start).summary;
             } else {
                 HoldController c;
@@ -152,6 +153,9 @@ ResultTable baselineRows(const std::array<PlayabilityMap, 4>& lookupMaps, unsign
             note += "; the stroke never reached the tip (the paper's dagger: a regime score on such a run is not meaningful)";
         if (p.given && p.completed != j.summary.completed)
             note += p.completed ? "; the paper's stroke completed" : "; the paper's stroke stalled";
+        if (j.lookup && p.given && j.summary.helmholtzPercent < p.value - 10.0)
+            note += "; more than 10 points below the paper: docs/maps.md, 'Why the lookup trails the paper' "
+                    "(arco reproduce baselines --bound searches every rate-limited path)";
         rows.push_back({id, std::string(j.lookup ? "map lookup" : "held commands") + ", percent of steps in Helmholtz",
                         "%", p.given ? ResultValue(p.value) : ResultValue(std::monostate{}), j.summary.helmholtzPercent, note});
         rows.push_back({id + ".complete", "stroke reached the tip (1 yes, 0 no)", "",

@@ -8,6 +8,7 @@
 
 #include "experiments/ResultRow.h"
 #include "experiments/Validation.h"
+#include "control/MapLookupController.h"
 #include "control/PlayabilityMap.h"
 
 namespace arco {
@@ -17,9 +18,9 @@ namespace arco {
 ResultTable mapCountRows(const std::vector<PlayabilityMap>& maps);
 
 // Rows baselines.<hold|lookup>.<S>.<start> (percent of steps in Helmholtz) and .complete. The
-// lookup reads lookupMaps[k] for kOpenStrings[k].
+// lookup reads lookupMaps[k] for kOpenStrings[k], nearest by `metric`.
 ResultTable baselineRows(const std::array<PlayabilityMap, 4>& lookupMaps, unsigned threads = 0,
-                         const ProgressCallback& progress = {});
+                         const ProgressCallback& progress = {}, LookupMetric metric = LookupMetric::ControlSteps);
 
 // Rows ladder.<rung>.helmholtz and ladder.<rung>.steps for the lookup from the hot start on A.
 ResultTable ladderRows(const PlayabilityMap& mapA, unsigned threads = 0);

@@ -209,9 +209,18 @@ else
   fail "episode --json failed: $out"
 fi
 
+# reproduce fingering and baselines refuse bad values, naming them, before any work.
+expect_error "bogus" reproduce fingering --only bogus
+expect_error "tuba" reproduce fingering --arch tuba
+touch not-a-dir
+expect_error "not-a-dir" reproduce fingering --only maps --out not-a-dir
+expect_error "--map-window-ms" reproduce baselines --map-window-ms 0
+expect_error "--fresh-maps" reproduce baselines --map-window-ms 160
+expect_error "sideways" reproduce baselines --nearest sideways
+
 # Every command has --help.
 for c in "simulate" "map" "episode" "train" "reproduce" "reproduce validation" "reproduce map" "reproduce baselines" \
-         "reproduce ladder" "reproduce results" "reproduce board" "reproduce cost" "bench"; do
+         "reproduce ladder" "reproduce results" "reproduce board" "reproduce cost" "reproduce fingering" "bench"; do
   # shellcheck disable=SC2086
   "$arco" $c --help >/dev/null 2>&1 && pass || fail "arco $c --help failed"
 done
