@@ -20,6 +20,7 @@ void registerReproduce(CLI::App& app, int& exitCode)
     registerReproduceLearning(*reproduce, exitCode);
     registerReproduceGuettler(*reproduce, exitCode);
     registerReproduceSchelleng(*reproduce, exitCode);
+    registerReproduceFingering(*reproduce, exitCode);
 }
 
 } // namespace arco::cli

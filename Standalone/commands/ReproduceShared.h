@@ -20,5 +20,6 @@ void registerReproduceControl(CLI::App& reproduce, int& exitCode);
 void registerReproduceLearning(CLI::App& reproduce, int& exitCode);
 void registerReproduceGuettler(CLI::App& reproduce, int& exitCode);
 void registerReproduceSchelleng(CLI::App& reproduce, int& exitCode);
+void registerReproduceFingering(CLI::App& reproduce, int& exitCode);
 
 } // namespace arco::cli
