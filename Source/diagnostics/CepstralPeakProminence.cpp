@@ -13,12 +13,6 @@ namespace arco {
 
 namespace {
 
-// Bins this far below the frame's largest bin are clamped to it. -100 dB is below anything a
-// 24-bit render carries that matters, and well above float FFT rounding (~-140 dB re the peak),
-// so the floor is what the clamped bins hold, not noise from the arithmetic.
-constexpr double kMagnitudeFloor = 1e-5;
-constexpr double kPowerFloor = kMagnitudeFloor * kMagnitudeFloor;
-
 // A band edge computed as q * fs lands on a whole sample for the usual rates (6 ms at 48 kHz is
 // sample 288); floating-point error must not move it to the neighbour.
 constexpr double kEdgeSlack = 1e-9;
@@ -68,6 +62,11 @@ CepstrumAnalyzer::CepstrumAnalyzer(double sampleRate, const CppSettings& s)
     lastBin_ = static_cast<int>(std::floor(s.maxQuefrency * sampleRate + kEdgeSlack));
     require(lastBin_ - firstBin_ >= 2, "the quefrency band holds fewer than three samples at this rate");
     require(lastBin_ < fftSize_ / 2, "the quefrency band reaches past half the FFT: lengthen the frame");
+    // The default, -100 dB below the frame's largest bin, is below anything a 24-bit render carries
+    // that matters and well above float FFT rounding (~-140 dB re the peak), so the floor is what the
+    // clamped bins hold, not noise from the arithmetic.
+    require(s.magnitudeFloor > 0.0 && s.magnitudeFloor < 1.0, "the magnitude floor must be in (0, 1)");
+    powerFloor_ = static_cast<float>(s.magnitudeFloor * s.magnitudeFloor);
 
     window_.resize(static_cast<std::size_t>(frameLength_));
     for (int n = 0; n < frameLength_; ++n)
@@ -154,7 +153,7 @@ CepstrumAnalyzer::Result CepstrumAnalyzer::prominenceOfSpectrum()
         std::fill(cepstrum_.begin(), cepstrum_.end(), 0.0f);
         return {};
     }
-    const float floorPower = static_cast<float>(kPowerFloor) * largestPower;
+    const float floorPower = powerFloor_ * largestPower;
     for (kiss_fft_cpx& bin : spectrum) {
         // ln|X| = ln(|X|^2) / 2, from the power kept in .r above.
         bin.r = 0.5f * std::log(std::max(bin.r, floorPower));

@@ -10,7 +10,7 @@
 //   * Hann               w[n] = 0.5 - 0.5 cos(2 pi n / L), n = 0..L-1 (periodic form)
 //   zero-padded to N     N = the smallest power of two >= L (4096 for 50 ms at 48 kHz)
 //   X = FFT, N/2+1 bins  kissfft, float
-//   S[k] = ln max(|X[k]|, 1e-5 max|X|)
+//   S[k] = ln max(|X[k]|, floor max|X|), floor = magnitudeFloor (1e-5)
 //                        natural log of the magnitude; the floor (-100 dB below the frame's
 //                        largest bin) keeps empty bins from reaching -inf and dominating
 //   C[n] = (1/N) sum_k S[k] e^{+2 pi i k n / N}
@@ -36,6 +36,10 @@ struct CppSettings {
     double hopSeconds = 0.01;      // at a 10 ms hop
     double minQuefrency = 0.8e-3;  // s, q1
     double maxQuefrency = 6e-3;    // s, q2
+    // |X| is clamped to this fraction of the frame's largest bin (1e-5: -100 dB). The paper gives no
+    // floor; the CPP of a clean simulated signal depends on it (docs/acoustics.md), so offline
+    // reports can vary it. Below ~1e-7 the float FFT's rounding, not the signal, fills the gaps.
+    double magnitudeFloor = 1e-5;
 };
 
 class CepstrumAnalyzer {
@@ -78,6 +82,7 @@ private:
     struct Fft;
     double sampleRate_ = 0.0;
     int frameLength_ = 0, hopLength_ = 0, fftSize_ = 0, firstBin_ = 0, lastBin_ = 0;
+    float powerFloor_ = 1e-10f;  // magnitudeFloor squared
     std::vector<float> window_, time_, cepstrum_;
     std::unique_ptr<Fft> fft_;
 };
