@@ -1,0 +1,68 @@
+#pragma once
+// The recordings the paper's "Acoustic Assessment" scores: the bridge force of a bow stroke, which
+// is what drives the body (the body itself is not in these recordings).
+//
+// Table "cpp" drives one operating point six ways, all from the band start on the open string:
+//   lookup           the map lookup (the teacher)
+//   network          a trained network, full feedback
+//   network_contact  the same under the contact disturbance
+//   nocontrol        the start commands held for the whole stroke
+//   frozen           the network with its string-state inputs r, eta, Delta f, Delta A frozen
+//   frozen_contact   frozen, under the contact disturbance
+// The contact disturbance is the paper's Table "contactdist" at its strongest level: the limiting
+// friction drops to 40 % of its value at mid-stroke and stays there (a persistent change of
+// condition, invisible in the commands).
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "control/BowController.h"
+#include "control/Episode.h"
+#include "physics/BowedString.h"
+#include "simulation/Render.h"
+
+namespace arco {
+
+enum class AcousticCondition { Lookup, Network, NetworkContact, NoControl, Frozen, FrozenContact };
+
+inline constexpr std::array<AcousticCondition, 6> kAcousticConditions{
+    AcousticCondition::Lookup,     AcousticCondition::Network, AcousticCondition::NetworkContact,
+    AcousticCondition::NoControl,  AcousticCondition::Frozen,  AcousticCondition::FrozenContact};
+
+// lookup, network, network_contact, nocontrol, frozen, frozen_contact
+std::string_view acousticConditionId(AcousticCondition c);
+// "Map lookup", "Trained network", ... (the paper's row names)
+std::string_view acousticConditionName(AcousticCondition c);
+// Whether the condition runs a trained network (four of the six).
+bool usesNetwork(AcousticCondition c);
+bool contactDisturbed(AcousticCondition c);
+
+struct ContactDisturbance {
+    double frictionScale = 0.40;  // the paper's strongest reduction
+    double position = 0.5;        // from the first control step that begins at s >= this
+};
+
+// The nominal values the frozen inputs are pinned at: r = Helmholtz, eta = 1 - beta (the stick
+// fraction of ideal Helmholtz motion), Delta f = 0, Delta A = 0. The paper says only "nominal".
+ControlFeatures frozenNominalFeatures(double beta);
+
+struct RenderedStroke {
+    double sampleRate = 0.0;
+    std::vector<double> bridgeForce;  // N, every sample of the stroke
+    EpisodeRecord episode;
+    double disturbanceSeconds = -1.0; // when the friction dropped; < 0 without a disturbance
+};
+
+// One stroke from the band start under `controller` (already wrapped for the frozen conditions),
+// with the contact disturbance when `disturbance` is given. The episode is scored exactly as
+// runEpisode scores it; the stroke ends at s >= 0.98 or the step limit.
+RenderedStroke renderBandStroke(const BowedStringSetup& setup, BowController& controller,
+                                const ContactDisturbance* disturbance, const ControlSettings& control = {});
+
+// A held note at a fixed contact force and bow speed (the map's own commands, no stroke profile),
+// as long as a stroke at that speed would take, at most the episode's step limit.
+Trace renderFixedCommands(const BowedStringSetup& setup, double contactForce, double bowSpeed,
+                          const ControlSettings& control = {});
+
+} // namespace arco
