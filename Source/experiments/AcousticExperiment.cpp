@@ -194,15 +194,20 @@ void regimeRows(const AcousticOutcome& o, ResultTable& rows)
                              s.atPaperForce ? "" : "; not in the paper's force column");
         const std::string span = formatText("%.2f s held, %d frames", r.seconds, r.acoustic.frames);
         rows.push_back({id + ".cpp", std::string("CPP, fixed-command stroke: ") + p.id, "", p.cpp, value(r.acoustic.cppMean),
-                        where + "; " + span + formatText("; sd %.3f; frames from 0.5 s: %.3f", r.acoustic.cppSd,
-                                                         r.steady.cppMean)});
+                        where + "; " + span +
+                            formatText("; sd %.3f; frames from 0.5 s: %.3f; absolute CPP depends on the analysis "
+                                       "floor and window (docs/acoustics.md, acoustics.protocol.*)",
+                                       r.acoustic.cppSd, r.steady.cppMean)});
         rows.push_back({id + ".harmonicity", std::string("harmonicity, fixed-command stroke: ") + p.id, "", p.harmonicity,
                         value(r.acoustic.harmonicity), span + formatText("; frames from 0.5 s: %.3f", r.steady.harmonicity)});
         rows.push_back({id + ".stick_fraction", std::string("stick fraction of the stroke: ") + p.id, "", p.eta,
                         value(r.metrics.stickFraction), "over the whole recording, 1 mm/s tolerance"});
         rows.push_back({id + ".regime", std::string("regime of the whole recording: ") + p.id, "",
                         std::string(regimeId(p.regime)), std::string(regimeId(r.metrics.regime)),
-                        "paper: the map region the stroke was taken from; measured: the classifier on all of it"});
+                        r.metrics.regime == p.regime
+                            ? "paper: the map region the stroke was taken from; measured: the classifier on all of it"
+                            : "does not reproduce: held this long, the stroke left the regime the map gives its cell (the "
+                              "map classifies 0.08-0.16 s after the onset; this row the whole recording)"});
         rows.push_back({id + ".contact_force", std::string("contact force of the stroke: ") + p.id, "N", p.force,
                         s.contactForce, formatText("bow speed %.4f m/s (the paper gives none)", s.bowSpeed)});
         if (i == 0)
@@ -252,7 +257,10 @@ void tableRows(const AcousticSetup& setup, const AcousticOutcome& o, ResultTable
         rows.push_back({id + ".harmonicity", "harmonicity, mean over frames: " + name, "", p.harmonicity,
                         value(it->acoustic.harmonicity), ""});
         rows.push_back({id + ".helmholtz", "steps in Helmholtz motion: " + name, "%", p.helmholtz,
-                        it->episode.helmholtzPercent, ""});
+                        it->episode.helmholtzPercent,
+                        contactDisturbed(condition)
+                            ? formatText("friction 40 %% from %.2f s (first step at s >= 0.5) to the end", it->disturbanceSeconds)
+                            : std::string("one episode of this project's plant and controllers")});
         cpp.push_back(it->acoustic.cppMean);
         harmonicity.push_back(it->acoustic.harmonicity);
         helmholtz.push_back(it->episode.helmholtzPercent);
@@ -283,7 +291,9 @@ void spearmanRows(const AcousticOutcome& o, ResultTable& rows)
     rows.push_back({"acoustics.spearman.cpp.p", "two-sided p of that correlation", "", kPaperSpearmanCppP, value(rc.p),
                     "Student's t with n - 2 degrees of freedom"});
     rows.push_back({"acoustics.spearman.harmonicity", "Spearman, harmonicity vs Helmholtz % over all renderings", "",
-                    kPaperSpearmanHarmonicity, value(rh.rho), formatText("%d renderings", rh.n)});
+                    kPaperSpearmanHarmonicity, value(rh.rho),
+                    formatText("%d renderings; the paper defines harmonicity in one sentence, the definition here is "
+                               "docs/acoustics.md's", rh.n)});
     rows.push_back({"acoustics.spearman.harmonicity.p", "two-sided p of that correlation", "", std::monostate{},
                     value(rh.p), ""});
 }
