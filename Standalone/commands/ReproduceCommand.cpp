@@ -21,6 +21,7 @@ void registerReproduce(CLI::App& app, int& exitCode)
     registerReproduceGuettler(*reproduce, exitCode);
     registerReproduceSchelleng(*reproduce, exitCode);
     registerReproduceFingering(*reproduce, exitCode);
+    registerReproduceAcoustics(*reproduce, exitCode);
 }
 
 } // namespace arco::cli

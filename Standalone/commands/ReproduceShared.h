@@ -21,5 +21,6 @@ void registerReproduceLearning(CLI::App& reproduce, int& exitCode);
 void registerReproduceGuettler(CLI::App& reproduce, int& exitCode);
 void registerReproduceSchelleng(CLI::App& reproduce, int& exitCode);
 void registerReproduceFingering(CLI::App& reproduce, int& exitCode);
+void registerReproduceAcoustics(CLI::App& reproduce, int& exitCode);
 
 } // namespace arco::cli
