@@ -170,6 +170,12 @@ expect_refused "--ramp-ms" reproduce validation --onset ramp --ramp-ms -1
 expect_refused "--archs" reproduce board --archs ""
 expect_refused "--threads" map --threads 1000 --out t.csv
 expect_refused "bogus" reproduce bogus
+expect_refused "--periods" reproduce guettler --periods nan
+expect_refused "'X'" reproduce guettler --strings X
+expect_refused "--forces" reproduce schelleng --forces 3
+expect_refused "--candidates" reproduce acoustics --candidates 0
+expect_refused "--network" reproduce acoustics --network bogus
+expect_refused "--only" reproduce fingering --only bogus
 expect_refused "bogus" bogus
 expect_refused "--map" episode --controller hold --map missing.csv
 mkdir -p adir
@@ -220,7 +226,8 @@ expect_error "sideways" reproduce baselines --nearest sideways
 
 # Every command has --help.
 for c in "simulate" "map" "episode" "train" "reproduce" "reproduce validation" "reproduce map" "reproduce baselines" \
-         "reproduce ladder" "reproduce results" "reproduce board" "reproduce cost" "reproduce fingering" "bench"; do
+         "reproduce ladder" "reproduce results" "reproduce board" "reproduce cost" \
+         "reproduce fingering" "reproduce schelleng" "reproduce guettler" "reproduce acoustics" "bench"; do
   # shellcheck disable=SC2086
   "$arco" $c --help >/dev/null 2>&1 && pass || fail "arco $c --help failed"
 done
