@@ -41,6 +41,8 @@ public:
     // Forces the bow speed for the coming steps (the disturbance protocol): the command itself is set,
     // so the controller sees it and must climb back at the rate limit when the override ends.
     void overrideBowSpeed(double speed, int steps);
+    // Scales the friction characteristic from the next sample on (rosin depleting; paper "A Disturbance the Commands Cannot See").
+    void setFrictionScale(double scale) { string_.setFrictionScale(scale); }
 
     bool strokeComplete() const { return stroke_.position >= settings_.strokeEnd; }
     int stepsDone() const { return stepsDone_; }

@@ -1,0 +1,52 @@
+#pragma once
+// Paper Table "alpha" (section "Sensitivity to the Transmission Factor"): controllers trained under
+// the nominal alpha_tip = 0.5 run on plants whose true alpha_tip is 1.00, 0.75, 0.50, 0.35 or 0.25.
+// Only the plant changes: the networks' assumption is in their training labels, which stay those of
+// the nominal map lookup. Score: mean % of control steps in Helmholtz over three starts.
+
+#include <array>
+#include <functional>
+#include <vector>
+
+#include "experiments/ResultRow.h"
+#include "experiments/RobustnessShared.h"
+
+namespace arco {
+
+inline constexpr std::array<Architecture, 4> kAlphaArchitectures{Architecture::Mlp, Architecture::Gru,
+                                                                 Architecture::MinGru, Architecture::Ssm};
+inline constexpr std::array<double, 5> kAlphaTips{1.00, 0.75, 0.50, 0.35, 0.25};
+
+struct AlphaSettings {
+    // The paper's "three starts": the band, cold and hot starts, the three that do not carry the
+    // bow-speed disturbance (docs/robustness.md).
+    std::vector<EpisodeStart> starts{EpisodeStart::Band, EpisodeStart::Cold, EpisodeStart::Hot};
+    unsigned threads = 0;
+};
+
+// Seeds `firstSeed` .. firstSeed + candidates - 1 of `architecture` on each string (data[k] for
+// kOpenStrings[k]), each scored by the board score (mean % Helmholtz over the four starts at the
+// nominal alpha_tip); the best per string is kept, the rule that chose the shipped controllers
+// (Resources/controllers/README.md). Returns one network per string and architecture given.
+// progress() after every fit; allCandidates (optional) receives every fit with its four episodes.
+std::vector<TrainedNetwork> selectByBoardScore(const std::array<TrainingData, 4>& data,
+                                               const std::vector<Architecture>& architectures, int candidates,
+                                               unsigned threads, const std::function<void()>& progress = {},
+                                               std::vector<TrainedNetwork>* allCandidates = nullptr);
+
+struct AlphaEpisode {
+    int network = 0;   // index into the networks given
+    double alphaTip = 0.5;
+    EpisodeStart start = EpisodeStart::Band;
+    EpisodeSummary summary;
+};
+
+// Every network at every alpha_tip of kAlphaTips from every start. progress() after every episode.
+std::vector<AlphaEpisode> runAlphaSensitivity(const std::vector<TrainedNetwork>& networks, const AlphaSettings& settings,
+                                              const std::function<void()>& progress = {});
+
+// alpha.<S>.<arch>.<tip> and the summary rows alpha.summary.* (which of the paper's readings hold).
+ResultTable alphaRows(const std::vector<TrainedNetwork>& networks, const std::vector<AlphaEpisode>& episodes,
+                      const AlphaSettings& settings);
+
+} // namespace arco

@@ -1,0 +1,146 @@
+#include "experiments/RobustnessShared.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "control/ControlLoop.h"
+#include "control/MapLookupController.h"
+#include "learning/Trainer.h"
+
+namespace arco {
+
+std::unique_ptr<NeuralController> TrainedNetwork::controller() const
+{
+    std::unique_ptr<SequenceModel> model = makeModel(architecture);
+    model->parameters() = parameters;
+    return std::make_unique<NeuralController>(std::move(model), scaling);
+}
+
+TrainedNetwork trainNetwork(const TrainingData& data, Architecture architecture, int stringIndex, std::uint64_t seed)
+{
+    std::unique_ptr<SequenceModel> model = makeModel(architecture);
+    TrainingSettings settings;
+    settings.seed = seed;
+    const TrainingResult result = trainModel(*model, data, settings);
+    TrainedNetwork n;
+    n.architecture = architecture;
+    n.stringIndex = stringIndex;
+    n.seed = seed;
+    n.parameters = model->parameters();
+    n.scaling = modelScaling(result.inputs, result.outputs);
+    n.origin = "trained, seed " + std::to_string(seed);
+    return n;
+}
+
+ContactEpisodeScore runContactEpisode(const BowedStringSetup& setup, BowController& controller, EpisodeStart start,
+                                      const ContactDisturbance& disturbance, const ControlSettings& control)
+{
+    if (start == EpisodeStart::Disturbance)
+        throw std::invalid_argument("a contact disturbance runs from the band, cold or hot start");
+    ControlLoop loop(setup, control);
+    loop.startStroke(startCommands(start, setup.geometry.string, loop.box()), controller);
+    std::vector<ControlStepRecord> steps;
+    steps.reserve(static_cast<std::size_t>(control.maxSteps));
+    ContactEpisodeScore score;
+    while (!loop.strokeComplete() && loop.stepsDone() < control.maxSteps) {
+        if (score.onsetStep < 0 && loop.strokePosition() >= disturbance.onsetPosition) {
+            loop.setFrictionScale(disturbance.frictionScale);  // 1.0 leaves the string untouched
+            score.onsetStep = loop.stepsDone();
+        }
+        steps.push_back(loop.runStep());
+    }
+    score.summary = summarise(steps, loop.strokeComplete(), loop.strokePosition());
+    score.strokeHelmholtz = score.summary.helmholtzPercent;
+    if (score.onsetStep >= 0) {
+        int helmholtz = 0;
+        for (std::size_t k = static_cast<std::size_t>(score.onsetStep); k < steps.size(); ++k)
+            helmholtz += steps[k].regime == Regime::Helmholtz;
+        score.onsetSteps = static_cast<int>(steps.size()) - score.onsetStep;
+        score.onsetHelmholtz = score.onsetSteps > 0 ? 100.0 * helmholtz / score.onsetSteps : 0.0;
+    }
+    return score;
+}
+
+ControlFeatures frozenNominalFeatures(double beta)
+{
+    ControlFeatures z{};
+    z[kRegimeLabel] = regimeLabel(Regime::Helmholtz);
+    z[kStick] = 1.0 - beta;
+    z[kFrequencyError] = 0.0;
+    z[kAmplitudeError] = 0.0;
+    return z;
+}
+
+namespace {
+
+// Continued fraction of the regularised incomplete beta function (modified Lentz).
+double betaContinuedFraction(double a, double b, double x)
+{
+    constexpr double tiny = 1e-300;
+    double c = 1.0, d = 1.0 - (a + b) * x / (a + 1.0);
+    d = 1.0 / (std::fabs(d) < tiny ? tiny : d);
+    double h = d;
+    for (int m = 1; m <= 300; ++m) {
+        for (int half = 0; half < 2; ++half) {
+            const double num = half == 0 ? m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m))
+                                         : -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1));
+            d = 1.0 + num * d;
+            d = 1.0 / (std::fabs(d) < tiny ? tiny : d);
+            c = 1.0 + num / c;
+            c = std::fabs(c) < tiny ? tiny : c;
+            h *= d * c;
+            if (half == 1 && std::fabs(d * c - 1.0) < 1e-15)
+                return h;
+        }
+    }
+    return h;
+}
+
+double regularisedIncompleteBeta(double a, double b, double x)
+{
+    if (x <= 0.0)
+        return 0.0;
+    if (x >= 1.0)
+        return 1.0;
+    const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x));
+    if (x < (a + 1.0) / (a + b + 2.0))
+        return front * betaContinuedFraction(a, b, x) / a;
+    return 1.0 - front * betaContinuedFraction(b, a, 1.0 - x) / b;
+}
+
+} // namespace
+
+double studentTwoSidedP(double t, double dof)
+{
+    if (!std::isfinite(t) || !(dof > 0.0))
+        return std::nan("");
+    return regularisedIncompleteBeta(0.5 * dof, 0.5, dof / (dof + t * t));
+}
+
+SeedStatistics seedStatistics(const std::vector<double>& values)
+{
+    SeedStatistics s;
+    s.count = static_cast<int>(values.size());
+    double sum = 0.0;
+    for (double v : values) {
+        sum += v;
+        s.positive += v > 0.0;
+    }
+    s.mean = s.count ? sum / s.count : std::nan("");
+    double squares = 0.0;
+    for (double v : values)
+        squares += (v - s.mean) * (v - s.mean);
+    s.sd = s.count > 1 ? std::sqrt(squares / (s.count - 1)) : std::nan("");
+    s.p = s.count > 1 && s.sd > 0.0 ? studentTwoSidedP(s.mean / (s.sd / std::sqrt(s.count)), s.count - 1.0) : std::nan("");
+    return s;
+}
+
+std::string twoDecimals(double x)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.2f", x);
+    return buffer;
+}
+
+} // namespace arco
