@@ -152,7 +152,7 @@ ResultTable alphaRows(const std::vector<TrainedNetwork>& networks, const std::ve
     ReadingTotals paperTotals, measuredTotals;
     std::string startIds;
     for (EpisodeStart s : settings.starts)
-        startIds += (startIds.empty() ? "" : "/") + std::string(episodeStartId(s));
+        startIds.append(startIds.empty() ? "" : "/").append(episodeStartId(s));
     for (std::size_t n = 0; n < networks.size(); ++n) {
         const TrainedNetwork& network = networks[n];
         const int ai = alphaArchitectureIndex(network.architecture);
@@ -165,7 +165,7 @@ ResultTable alphaRows(const std::vector<TrainedNetwork>& networks, const std::ve
             if (e.network != static_cast<int>(n) || t < 0)
                 continue;
             measured[t] += e.summary.helmholtzPercent / static_cast<double>(settings.starts.size());
-            perStart[t] += (perStart[t].empty() ? "" : "/") + formatText("%.1f", e.summary.helmholtzPercent);
+            perStart[t] += formatText(perStart[t].empty() ? "%.1f" : "/%.1f", e.summary.helmholtzPercent);
             stalled[t] += !e.summary.completed;
         }
         for (int t = 0; t < 5; ++t) {

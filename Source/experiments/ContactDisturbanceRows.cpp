@@ -120,8 +120,9 @@ void contactDistRows(const RunIndex& index, const std::string& shippedWhat, Resu
                 const double paper = kPaperContactDist[f][isFrozen][onset ? 0 : 1];
                 const double measured = windowScore(s, onset);
                 std::string note = shippedWhat + (isFrozen ? ", r/eta/Delta f/Delta A frozen at ideal Helmholtz" : "") +
-                                   formatText("; band start on A, %d steps, friction x%.2f from step %d (%d steps after)",
-                                              s.summary.steps, friction, s.onsetStep, s.onsetSteps);
+                                   formatText("; band start on A, %d steps, friction x%.2f from step %d (%d steps after, mostly ",
+                                              s.summary.steps, friction, s.onsetStep, s.onsetSteps) +
+                                   std::string(regimeId(s.onsetRegime)) + ")";
                 if (!s.summary.completed)
                     note += "; the stroke did not reach the tip";
                 if (std::fabs(measured - paper) > kBar)
@@ -149,7 +150,7 @@ void contactDistRows(const RunIndex& index, const std::string& shippedWhat, Resu
                     2.0, static_cast<double>(onsetLeads), of + formatText("ties %d, trails %d (paper: 2, 1, 1); ", onsetTies, onsetTrails) +
                                                               "the windows disagreeing " + holds(onsetLeads < strokeLeads)});
     rows.push_back({"contactdist.summary.onset_full_trails", "levels where the full controller trails after the onset",
-                    "levels", 1.0, static_cast<double>(onsetTrails), of});
+                    "levels", 1.0, static_cast<double>(onsetTrails), of + "the paper's single trailing level (40%) " + holds(onsetTrails == 1)});
 }
 
 // Full minus frozen at twenty seeds on A: per seed the mean over the four friction levels.
@@ -257,7 +258,8 @@ void lookupArmRows(const RunIndex& index, ResultTable& rows)
             if (!r)
                 continue;
             const double paper = kPaperLookupArm[s][f];
-            std::string note = formatText("map lookup, band start, %d steps, %d after the onset", r->score.summary.steps, r->score.onsetSteps);
+            std::string note = formatText("map lookup, band start, %d steps, %d after the onset, mostly ", r->score.summary.steps,
+                                          r->score.onsetSteps) + std::string(regimeId(r->score.onsetRegime));
             if (!r->score.summary.completed)
                 note += "; the stroke did not reach the tip";
             if (std::fabs(score[f] - paper) > kBar)

@@ -1,5 +1,7 @@
 #include "experiments/RobustnessShared.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -54,8 +56,12 @@ ContactEpisodeScore runContactEpisode(const BowedStringSetup& setup, BowControll
     score.strokeHelmholtz = score.summary.helmholtzPercent;
     if (score.onsetStep >= 0) {
         int helmholtz = 0;
-        for (std::size_t k = static_cast<std::size_t>(score.onsetStep); k < steps.size(); ++k)
+        std::array<int, 6> counts{};
+        for (std::size_t k = static_cast<std::size_t>(score.onsetStep); k < steps.size(); ++k) {
             helmholtz += steps[k].regime == Regime::Helmholtz;
+            ++counts[static_cast<std::size_t>(steps[k].regime)];
+        }
+        score.onsetRegime = static_cast<Regime>(std::max_element(counts.begin(), counts.end()) - counts.begin());
         score.onsetSteps = static_cast<int>(steps.size()) - score.onsetStep;
         score.onsetHelmholtz = score.onsetSteps > 0 ? 100.0 * helmholtz / score.onsetSteps : 0.0;
     }

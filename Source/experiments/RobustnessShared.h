@@ -52,6 +52,7 @@ struct ContactEpisodeScore {
     int onsetSteps = 0;            // steps from the onset on
     double onsetHelmholtz = 0.0;   // % of those steps in Helmholtz (0 when none)
     double strokeHelmholtz = 0.0;  // % of all steps in Helmholtz
+    Regime onsetRegime = Regime::Helmholtz;  // the commonest regime from the onset on (what the string does instead)
 };
 
 // Throws std::invalid_argument for the disturbance start (its bow-speed override is another protocol).

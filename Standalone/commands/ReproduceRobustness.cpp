@@ -248,13 +248,13 @@ int runContact(const RobustnessOptions& o)
 
     if (AtomicFile* f = files.file(0)) {
         CsvWriter csv(*f, {"string", "controller", "shipped", "frozen", "seed", "friction", "onset_step", "onset_steps",
-                           "onset_helmholtz_percent", "steps", "helmholtz_percent", "mean_stick_fraction", "completed",
+                           "onset_helmholtz_percent", "onset_regime", "steps", "helmholtz_percent", "mean_stick_fraction", "completed",
                            "final_s", "non_finite_decisions"});
         for (const ContactRun& r : runs)
             csv.textRow(joined({std::string(1, kOpenStrings[static_cast<std::size_t>(r.stringIndex)].name), r.controller,
                                 r.shipped ? "1" : "0", r.frozen ? "1" : "0", std::to_string(r.seed), twoDecimals(r.friction),
                                 std::to_string(r.score.onsetStep), std::to_string(r.score.onsetSteps),
-                                fixed(r.score.onsetHelmholtz)},
+                                fixed(r.score.onsetHelmholtz), std::string(regimeId(r.score.onsetRegime))},
                                summaryFields(r.score.summary)));
         csv.close();
     }
