@@ -168,6 +168,11 @@ expect_refused "--seed" train --seed 18446744073709551616 --out t2.json
 expect_refused "--ramp-ms" reproduce validation --onset ramp --ramp-ms nan
 expect_refused "--ramp-ms" reproduce validation --onset ramp --ramp-ms -1
 expect_refused "--archs" reproduce board --archs ""
+expect_refused "--seeds" reproduce contact --seeds 0
+expect_refused "--archs" reproduce contact --archs gru,bogus
+expect_refused "--strings" reproduce contact --strings AX
+expect_refused "--onset" reproduce contact --onset 1.5
+expect_refused "--candidates" reproduce alpha --candidates 0
 expect_refused "--threads" map --threads 1000 --out t.csv
 expect_refused "bogus" reproduce bogus
 expect_refused "bogus" bogus
@@ -211,7 +216,7 @@ fi
 
 # Every command has --help.
 for c in "simulate" "map" "episode" "train" "reproduce" "reproduce validation" "reproduce map" "reproduce baselines" \
-         "reproduce ladder" "reproduce results" "reproduce board" "reproduce cost" "bench"; do
+         "reproduce ladder" "reproduce results" "reproduce board" "reproduce cost" "reproduce alpha" "reproduce contact" "bench"; do
   # shellcheck disable=SC2086
   "$arco" $c --help >/dev/null 2>&1 && pass || fail "arco $c --help failed"
 done
