@@ -201,7 +201,8 @@ ResultTable alphaRows(const std::vector<TrainedNetwork>& networks, const std::ve
                     measuredTotals.tipOneWorst ? ResultValue(measuredTotals.maxCost) : ResultValue(std::monostate{}), cells});
     rows.push_back({"alpha.summary.nominal_best", "cells where the nominal 0.50 is the best setting (ties count)", "cells",
                     static_cast<double>(paperTotals.nominalBest), static_cast<double>(measuredTotals.nominalBest),
-                    cells + (2 * measuredTotals.nominalBest < measuredTotals.cells
+                    cells + "; the paper's text says five, its table has six with G's MLP tied at 0.75" +
+                        (2 * measuredTotals.nominalBest < measuredTotals.cells
                                  ? "; holds: the nominal value is not generally the best"
                                  : "; does not hold: the nominal value is best in most cells")});
     const double pc = paperTotals.cells ? paperTotals.cells : 1.0, mc = measuredTotals.cells ? measuredTotals.cells : 1.0;
