@@ -22,6 +22,7 @@ void registerReproduce(CLI::App& app, int& exitCode)
     registerReproduceSchelleng(*reproduce, exitCode);
     registerReproduceFingering(*reproduce, exitCode);
     registerReproduceAcoustics(*reproduce, exitCode);
+    registerReproduceRobustness(*reproduce, exitCode);
 }
 
 } // namespace arco::cli

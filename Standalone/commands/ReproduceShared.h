@@ -22,5 +22,6 @@ void registerReproduceGuettler(CLI::App& reproduce, int& exitCode);
 void registerReproduceSchelleng(CLI::App& reproduce, int& exitCode);
 void registerReproduceFingering(CLI::App& reproduce, int& exitCode);
 void registerReproduceAcoustics(CLI::App& reproduce, int& exitCode);
+void registerReproduceRobustness(CLI::App& reproduce, int& exitCode);
 
 } // namespace arco::cli
