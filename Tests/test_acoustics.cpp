@@ -143,7 +143,7 @@ TEST_CASE("the contact disturbance lowers the friction at mid-stroke and only th
 {
     BowedStringSetup setup;
     HoldController hold;
-    const ContactDisturbance disturbance;
+    const ContactDisturbance disturbance = kAcousticContactDisturbance;
     const RenderedStroke plain = renderBandStroke(setup, hold, nullptr);
     const RenderedStroke disturbed = renderBandStroke(setup, hold, &disturbance);
     REQUIRE(disturbed.disturbanceSeconds > 0.0);

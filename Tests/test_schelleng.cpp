@@ -102,8 +102,8 @@ TEST_CASE("the distributions behind the tests match known values", "[schelleng]"
     CHECK(incompleteBeta(0.5, 3.0, 3.0) == Approx(0.5).margin(1e-12));
     CHECK(incompleteBeta(0.3, 1.0, 1.0) == Approx(0.3).margin(1e-12));
     CHECK(incompleteBeta(0.2, 2.0, 1.0) == Approx(0.04).margin(1e-12));  // x^2
-    CHECK(tTestTwoSided(2.045, 29.0) == Approx(0.05).margin(5e-4));      // t_{0.975, 29} = 2.045
-    CHECK(tTestTwoSided(1.96, 1e6) == Approx(0.05).margin(5e-4));
+    CHECK(studentTwoSidedP(2.045, 29.0) == Approx(0.05).margin(5e-4));      // t_{0.975, 29} = 2.045
+    CHECK(studentTwoSidedP(1.96, 1e6) == Approx(0.05).margin(5e-4));
     CHECK(fDistributionUpperTail(2.93, 3.0, 29.0) == Approx(0.05).margin(1e-3));  // F_{0.95}(3, 29) = 2.93
     CHECK(fDistributionUpperTail(0.32, 3.0, 29.0) == Approx(0.81).margin(0.005));  // the paper's F and p
 }

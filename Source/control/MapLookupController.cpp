@@ -68,6 +68,16 @@ ControlIncrement FrozenInputsController::decide(const ControlFeatures& features,
     return inner_.decide(seen, context);
 }
 
+ControlFeatures FrozenInputsController::nominalHelmholtz(double beta)
+{
+    ControlFeatures nominal{};
+    nominal[kRegimeLabel] = regimeLabel(Regime::Helmholtz);
+    nominal[kStick] = 1.0 - beta;
+    nominal[kFrequencyError] = 0.0;
+    nominal[kAmplitudeError] = 0.0;
+    return nominal;
+}
+
 std::array<bool, kFeatureCount> FrozenInputsController::stringStateInputs()
 {
     std::array<bool, kFeatureCount> f{};

@@ -49,6 +49,9 @@ public:
 
     // The paper's choice: the string-state inputs r, eta, Delta f and Delta A frozen.
     static std::array<bool, kFeatureCount> stringStateInputs();
+    // What they are frozen at: ideal Helmholtz motion on target (r = Helmholtz, eta = 1 - beta,
+    // Delta f = 0, Delta A = 0); s, F_frog and v_b still pass through.
+    static ControlFeatures nominalHelmholtz(double beta);
 
 private:
     BowController& inner_;

@@ -125,11 +125,11 @@ AcousticRendering renderEpisodeJob(const AcousticSetup& setup, const Job& job, A
         controller = network.get();
         if (job.condition == AcousticCondition::Frozen || job.condition == AcousticCondition::FrozenContact) {
             owned = std::make_unique<FrozenInputsController>(*network, FrozenInputsController::stringStateInputs(),
-                                                             frozenNominalFeatures(string.geometry.beta));
+                                                             FrozenInputsController::nominalHelmholtz(string.geometry.beta));
             controller = owned.get();
         }
     }
-    const ContactDisturbance disturbance;
+    const ContactDisturbance disturbance = kAcousticContactDisturbance;
     const RenderedStroke stroke =
         renderBandStroke(string, *controller, contactDisturbed(job.condition) ? &disturbance : nullptr);
     r.seconds = static_cast<double>(stroke.bridgeForce.size()) / stroke.sampleRate;

@@ -38,16 +38,6 @@ bool contactDisturbed(AcousticCondition c)
     return c == AcousticCondition::NetworkContact || c == AcousticCondition::FrozenContact;
 }
 
-ControlFeatures frozenNominalFeatures(double beta)
-{
-    ControlFeatures nominal{};
-    nominal[kRegimeLabel] = regimeLabel(Regime::Helmholtz);
-    nominal[kStick] = 1.0 - beta;
-    nominal[kFrequencyError] = 0.0;
-    nominal[kAmplitudeError] = 0.0;
-    return nominal;
-}
-
 RenderedStroke renderBandStroke(const BowedStringSetup& setup, BowController& controller,
                                 const ContactDisturbance* disturbance, const ControlSettings& control)
 {
@@ -61,7 +51,7 @@ RenderedStroke renderBandStroke(const BowedStringSetup& setup, BowController& co
     out.bridgeForce.reserve(static_cast<std::size_t>(control.maxSteps) * static_cast<std::size_t>(loop.samplesPerStep()));
     bool disturbed = false;
     while (!loop.strokeComplete() && loop.stepsDone() < control.maxSteps) {
-        if (disturbance && !disturbed && loop.strokePosition() >= disturbance->position) {
+        if (disturbance && !disturbed && loop.strokePosition() >= disturbance->onsetPosition) {
             loop.setFrictionScale(disturbance->frictionScale);
             out.disturbanceSeconds = static_cast<double>(out.bridgeForce.size()) / out.sampleRate;
             disturbed = true;

@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "experiments/RobustnessShared.h"
 #include "control/BowController.h"
 #include "control/Episode.h"
 #include "physics/BowedString.h"
@@ -38,14 +39,9 @@ std::string_view acousticConditionName(AcousticCondition c);
 bool usesNetwork(AcousticCondition c);
 bool contactDisturbed(AcousticCondition c);
 
-struct ContactDisturbance {
-    double frictionScale = 0.40;  // the paper's strongest reduction
-    double position = 0.5;        // from the first control step that begins at s >= this
-};
-
-// The nominal values the frozen inputs are pinned at: r = Helmholtz, eta = 1 - beta (the stick
-// fraction of ideal Helmholtz motion), Delta f = 0, Delta A = 0. The paper says only "nominal".
-ControlFeatures frozenNominalFeatures(double beta);
+// The paper's strongest reduction of the friction characteristic, from mid-stroke to the end: the
+// contact disturbance of Table "cpp" (ContactDisturbance is shared with `arco reproduce contact`).
+inline constexpr ContactDisturbance kAcousticContactDisturbance{0.40, 0.5};
 
 struct RenderedStroke {
     double sampleRate = 0.0;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "experiments/ResultRow.h"
+#include "experiments/BoardSelection.h"
 #include "experiments/RobustnessShared.h"
 
 namespace arco {
@@ -23,16 +24,6 @@ struct AlphaSettings {
     std::vector<EpisodeStart> starts{EpisodeStart::Band, EpisodeStart::Cold, EpisodeStart::Hot};
     unsigned threads = 0;
 };
-
-// Seeds `firstSeed` .. firstSeed + candidates - 1 of `architecture` on each string (data[k] for
-// kOpenStrings[k]), each scored by the board score (mean % Helmholtz over the four starts at the
-// nominal alpha_tip); the best per string is kept, the rule that chose the shipped controllers
-// (Resources/controllers/README.md). Returns one network per string and architecture given.
-// progress() after every fit; allCandidates (optional) receives every fit with its four episodes.
-std::vector<TrainedNetwork> selectByBoardScore(const std::array<TrainingData, 4>& data,
-                                               const std::vector<Architecture>& architectures, int candidates,
-                                               unsigned threads, const std::function<void()>& progress = {},
-                                               std::vector<TrainedNetwork>* allCandidates = nullptr);
 
 struct AlphaEpisode {
     int network = 0;   // index into the networks given

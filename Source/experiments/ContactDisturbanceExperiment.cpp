@@ -43,7 +43,7 @@ void playNetwork(const TrainedNetwork& network, ContactRun& run, double onset)
         return;
     }
     const double beta = BowedStringSetup{}.geometry.beta;
-    FrozenInputsController frozen(*controller, FrozenInputsController::stringStateInputs(), frozenNominalFeatures(beta));
+    FrozenInputsController frozen(*controller, FrozenInputsController::stringStateInputs(), FrozenInputsController::nominalHelmholtz(beta));
     run.score = play(frozen, run.stringIndex, run.friction, onset);
 }
 

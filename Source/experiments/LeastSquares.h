@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "experiments/Distributions.h"
+
 namespace arco {
 
 struct LinearFit {
@@ -26,12 +28,6 @@ LinearFit fitLinear(const std::vector<std::vector<double>>& columns, const std::
 // Slope and intercept of y on x (coefficients {intercept, slope}).
 LinearFit fitLine(const std::vector<double>& x, const std::vector<double>& y);
 
-// Regularized incomplete beta function I_x(a, b), a, b > 0, x in [0, 1].
-double incompleteBeta(double x, double a, double b);
-// Upper tail P(F > f) of the F distribution with (d1, d2) degrees of freedom.
-double fDistributionUpperTail(double f, double d1, double d2);
-// Two-sided p-value of a t statistic with `dof` degrees of freedom.
-double tTestTwoSided(double t, double dof);
 
 // The nested F test of a restriction that removes `restrictions` parameters from `full`, whose
 // residual sum of squares becomes `restrictedRss`.

@@ -12,43 +12,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Continued fraction of the incomplete beta function (modified Lentz), converging for
-// x < (a + 1) / (a + b + 2).
-double betaContinuedFraction(double a, double b, double x)
-{
-    constexpr double tiny = 1e-300;
-    double c = 1.0, d = 1.0 - (a + b) * x / (a + 1.0);
-    d = 1.0 / (std::fabs(d) < tiny ? tiny : d);
-    double h = d;
-    for (int m = 1; m <= 1000; ++m) {
-        for (int half = 0; half < 2; ++half) {
-            const double numerator = half == 0 ? m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m))
-                                               : -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1));
-            d = 1.0 + numerator * d;
-            d = 1.0 / (std::fabs(d) < tiny ? tiny : d);
-            c = 1.0 + numerator / c;
-            if (std::fabs(c) < tiny)
-                c = tiny;
-            h *= d * c;
-            if (half == 1 && std::fabs(d * c - 1.0) < 1e-15)
-                return h;
-        }
-    }
-    return h;
-}
-
-// The regularised incomplete beta function I_x(a, b).
-double regularisedBeta(double a, double b, double x)
-{
-    if (x <= 0.0)
-        return 0.0;
-    if (x >= 1.0)
-        return 1.0;
-    const double logFront = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
-    if (x < (a + 1.0) / (a + b + 2.0))
-        return std::exp(logFront) * betaContinuedFraction(a, b, x) / a;
-    return 1.0 - std::exp(logFront) * betaContinuedFraction(b, a, 1.0 - x) / b;
-}
 
 double pearson(std::span<const double> x, std::span<const double> y)
 {
@@ -82,13 +45,6 @@ std::vector<double> fractionalRanks(std::span<const double> x)
         i = j + 1;
     }
     return ranks;
-}
-
-double studentTwoSidedP(double t, double dof)
-{
-    if (!std::isfinite(t))
-        return std::isnan(t) ? kNaN : 0.0;
-    return regularisedBeta(0.5 * dof, 0.5, dof / (dof + t * t));
 }
 
 RankCorrelation spearman(std::span<const double> x, std::span<const double> y)

@@ -7,6 +7,8 @@
 #include <span>
 #include <vector>
 
+#include "experiments/Distributions.h"
+
 namespace arco {
 
 // Ranks 1..n, ties averaged ("fractional" ranking).
@@ -20,8 +22,5 @@ struct RankCorrelation {
 
 // Pairs with a NaN on either side are left out. Throws std::invalid_argument for unequal lengths.
 RankCorrelation spearman(std::span<const double> x, std::span<const double> y);
-
-// P(|T| >= |t|) for Student's t with `dof` degrees of freedom (regularised incomplete beta).
-double studentTwoSidedP(double t, double dof);
 
 } // namespace arco

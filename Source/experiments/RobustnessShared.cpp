@@ -68,62 +68,6 @@ ContactEpisodeScore runContactEpisode(const BowedStringSetup& setup, BowControll
     return score;
 }
 
-ControlFeatures frozenNominalFeatures(double beta)
-{
-    ControlFeatures z{};
-    z[kRegimeLabel] = regimeLabel(Regime::Helmholtz);
-    z[kStick] = 1.0 - beta;
-    z[kFrequencyError] = 0.0;
-    z[kAmplitudeError] = 0.0;
-    return z;
-}
-
-namespace {
-
-// Continued fraction of the regularised incomplete beta function (modified Lentz).
-double betaContinuedFraction(double a, double b, double x)
-{
-    constexpr double tiny = 1e-300;
-    double c = 1.0, d = 1.0 - (a + b) * x / (a + 1.0);
-    d = 1.0 / (std::fabs(d) < tiny ? tiny : d);
-    double h = d;
-    for (int m = 1; m <= 300; ++m) {
-        for (int half = 0; half < 2; ++half) {
-            const double num = half == 0 ? m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m))
-                                         : -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1));
-            d = 1.0 + num * d;
-            d = 1.0 / (std::fabs(d) < tiny ? tiny : d);
-            c = 1.0 + num / c;
-            c = std::fabs(c) < tiny ? tiny : c;
-            h *= d * c;
-            if (half == 1 && std::fabs(d * c - 1.0) < 1e-15)
-                return h;
-        }
-    }
-    return h;
-}
-
-double regularisedIncompleteBeta(double a, double b, double x)
-{
-    if (x <= 0.0)
-        return 0.0;
-    if (x >= 1.0)
-        return 1.0;
-    const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x));
-    if (x < (a + 1.0) / (a + b + 2.0))
-        return front * betaContinuedFraction(a, b, x) / a;
-    return 1.0 - front * betaContinuedFraction(b, a, 1.0 - x) / b;
-}
-
-} // namespace
-
-double studentTwoSidedP(double t, double dof)
-{
-    if (!std::isfinite(t) || !(dof > 0.0))
-        return std::nan("");
-    return regularisedIncompleteBeta(0.5 * dof, 0.5, dof / (dof + t * t));
-}
-
 SeedStatistics seedStatistics(const std::vector<double>& values)
 {
     SeedStatistics s;

@@ -5,6 +5,7 @@
 // scoring windows, the nominal values of the frozen-inputs ablation, and per-seed statistics.
 // The protocol choices are in docs/robustness.md.
 
+#include "experiments/Distributions.h"
 #include <Eigen/Core>
 
 #include <array>
@@ -59,9 +60,6 @@ struct ContactEpisodeScore {
 ContactEpisodeScore runContactEpisode(const BowedStringSetup& setup, BowController& controller, EpisodeStart start,
                                       const ContactDisturbance& disturbance, const ControlSettings& control = {});
 
-// The frozen ablation's nominal string-state inputs: ideal Helmholtz motion on target, r = Helmholtz,
-// eta = 1 - beta, Delta f = 0, Delta A = 0 (s, F_frog and v_b still pass through).
-ControlFeatures frozenNominalFeatures(double beta);
 
 // Mean, sample standard deviation, count of positive values, and the two-sided p of a one-sample
 // t test against zero (NaN below two values or with no spread).
@@ -73,9 +71,6 @@ struct SeedStatistics {
     double p = 0.0;
 };
 SeedStatistics seedStatistics(const std::vector<double>& values);
-
-// Two-sided p of Student's t with `dof` degrees of freedom.
-double studentTwoSidedP(double t, double dof);
 
 // "0.50": the row-id form of a friction factor or alpha_tip.
 std::string twoDecimals(double x);

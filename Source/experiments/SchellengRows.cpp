@@ -143,7 +143,7 @@ std::string drift(const std::vector<EdgePoint>& points, double (*regressor)(cons
         p = kNaN;
         return "no fit: the cells do not vary in it";
     }
-    p = tTestTwoSided(fit.coefficients[1] / fit.standardErrors[1], fit.degreesOfFreedom());
+    p = studentTwoSidedP(fit.coefficients[1] / fit.standardErrors[1], fit.degreesOfFreedom());
     return "slope of log C on it " + signedFixed(fit.coefficients[1], 3) + " +/- " + fixed(fit.standardErrors[1], 3);
 }
 

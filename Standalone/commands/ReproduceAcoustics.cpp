@@ -17,6 +17,7 @@
 #include "commands/ReproduceShared.h"
 #include "control/MapFile.h"
 #include "experiments/AcousticExperiment.h"
+#include "experiments/BoardSelection.h"
 #include "io/CsvWriter.h"
 #include "io/OutputSet.h"
 #include "learning/DatasetCache.h"
@@ -56,7 +57,6 @@ std::array<std::vector<NetworkSet>, 4> loadNetworks(const AcousticsOptions& o)
 {
     std::array<std::vector<NetworkSet>, 4> networks;
     std::array<TrainingData, 4> data;
-    std::vector<TrainingRequest> requests;
     for (std::size_t k = 0; k < kOpenStrings.size(); ++k) {
         const char name = kOpenStrings[k].name;
         for (const char* id : kShippedIds) {
@@ -76,16 +76,16 @@ std::array<std::vector<NetworkSet>, 4> loadNetworks(const AcousticsOptions& o)
         progress.finish();
         if (!o.quiet)
             std::fprintf(stderr, "dataset %c: %s\n", name, what.c_str());
-        for (Architecture a : {Architecture::MinGru, Architecture::Ssm})
-            requests.push_back({a, static_cast<int>(k), &data[k]});
     }
+    const std::vector<Architecture> trainedHere{Architecture::MinGru, Architecture::Ssm};
     Progress progress("train mingru and ssm (best of " + std::to_string(o.candidates) + " seeds)",
-                      requests.size() * static_cast<std::size_t>(o.candidates), !o.quiet);
-    std::vector<ControllerRecipe> trained = trainBestOf(requests, o.candidates, o.threads, [&] { progress.advance(); });
+                      trainedHere.size() * data.size() * static_cast<std::size_t>(o.candidates), !o.quiet);
+    const std::vector<TrainedNetwork> trained =
+        selectByBoardScore(data, trainedHere, o.candidates, o.threads, [&] { progress.advance(); });
     progress.finish();
-    for (std::size_t r = 0; r < requests.size(); ++r)
-        networks[static_cast<std::size_t>(requests[r].stringIndex)].push_back(
-            {std::string(architectureId(requests[r].architecture)), std::move(trained[r])});
+    for (const TrainedNetwork& n : trained)
+        networks[static_cast<std::size_t>(n.stringIndex)].push_back(
+            {std::string(architectureId(n.architecture)), ControllerRecipe{n.architecture, n.parameters, n.scaling, n.origin}});
     return networks;
 }
 
