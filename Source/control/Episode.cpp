@@ -59,8 +59,16 @@ EpisodeSummary summarise(const std::vector<ControlStepRecord>& steps, bool compl
 EpisodeRecord runEpisode(const BowedStringSetup& setup, BowController& controller, EpisodeStart start,
                          const EpisodeOptions& options)
 {
+    const CommandBox box = commandBoxFor(setup.geometry.string, options.control.box);  // the loop's own box
+    return runEpisodeFrom(setup, controller, startCommands(start, setup.geometry.string, box),
+                          start == EpisodeStart::Disturbance, options);
+}
+
+EpisodeRecord runEpisodeFrom(const BowedStringSetup& setup, BowController& controller, const BowCommands& start,
+                             bool disturbance, const EpisodeOptions& options)
+{
     ControlLoop loop(setup, options.control);
-    loop.startStroke(startCommands(start, setup.geometry.string, loop.box()), controller);
+    loop.startStroke(start, controller);
     EpisodeRecord record;
     record.string = setup.geometry.string.name;
     record.nominalF0 = loop.string().scheme().f0;
@@ -68,7 +76,7 @@ EpisodeRecord runEpisode(const BowedStringSetup& setup, BowController& controlle
     record.steps.reserve(static_cast<std::size_t>(options.control.maxSteps));
     bool disturbed = false;
     while (!loop.strokeComplete() && loop.stepsDone() < options.control.maxSteps) {
-        if (start == EpisodeStart::Disturbance && !disturbed && loop.strokePosition() >= options.disturbancePosition) {
+        if (disturbance && !disturbed && loop.strokePosition() >= options.disturbancePosition) {
             loop.overrideBowSpeed(options.disturbanceSpeed, options.disturbanceSteps);
             disturbed = true;
         }

@@ -32,6 +32,10 @@ struct EpisodeOptions {
 
 EpisodeRecord runEpisode(const BowedStringSetup& setup, BowController& controller, EpisodeStart start,
                          const EpisodeOptions& options = {});
+// The same stroke from any start commands (the feature ablation's random starts); `disturbance`
+// applies the override of EpisodeStart::Disturbance. runEpisode is this with startCommands(start).
+EpisodeRecord runEpisodeFrom(const BowedStringSetup& setup, BowController& controller, const BowCommands& start,
+                             bool disturbance, const EpisodeOptions& options = {});
 
 EpisodeSummary summarise(const std::vector<ControlStepRecord>& steps, bool completed, double finalPosition);
 

@@ -30,6 +30,9 @@ public:
     virtual ~SequenceModel() = default;
 
     virtual Architecture architecture() const = 0;
+    // Columns of the feature rows the model reads: kModelInputs (z) unless it was built for a subset
+    // of the features (the feature ablation, learning/FeatureSubset.h).
+    virtual int inputCount() const { return kModelInputs; }
     int parameterCount() const { return static_cast<int>(parameters_.size()); }
     Eigen::VectorXd& parameters() { return parameters_; }
     const Eigen::VectorXd& parameters() const { return parameters_; }

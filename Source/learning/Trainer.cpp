@@ -32,15 +32,16 @@ void shuffle(std::vector<T>& v, SplitMix& rng)
         std::swap(v[i - 1], v[rng.index(i)]);
 }
 
-void validate(const TrainingData& data, const TrainingSettings& s)
+void validate(const TrainingData& data, const TrainingSettings& s, int inputs)
 {
     auto fail = [](const std::string& what) { throw std::invalid_argument("training: " + what); };
     if (data.trajectories.size() < 2)
         fail("needs at least 2 trajectories (one to train on, one to validate)");
     for (const Trajectory& t : data.trajectories)
-        if (t.features.cols() != kModelInputs || t.increments.cols() != kModelOutputs ||
+        if (t.features.cols() != inputs || t.increments.cols() != kModelOutputs ||
             t.features.rows() != t.increments.rows() || t.features.rows() == 0)
-            fail("a trajectory is not T x 7 features with T x 2 increments, T >= 1");
+            fail("a trajectory is not T x " + std::to_string(inputs) +
+                 " features (the model's inputs) with T x 2 increments, T >= 1");
     if (!(s.validationShare > 0.0 && s.validationShare < 1.0))
         fail("validation share must be in (0, 1)");
     if (s.batchTrajectories < 1 || s.maxEpochs < 0 || s.patience < 1)
@@ -105,7 +106,7 @@ public:
 
         if (equalLengths) {
             // The batched path: time-major, row t*B + b is step t of sequence b.
-            x_.resize(steps * count, kModelInputs);
+            x_.resize(steps * count, model_.inputCount());
             y_.resize(steps * count, kModelOutputs);
             for (int b = 0; b < count; ++b) {
                 const Eigen::MatrixXd& xs = set.x[order[first + static_cast<std::size_t>(b)]];
@@ -122,7 +123,7 @@ public:
             Eigen::Index rows = 0;
             for (std::size_t k = first; k < last; ++k)
                 rows += set.x[order[k]].rows();
-            x_.resize(rows, kModelInputs);
+            x_.resize(rows, model_.inputCount());
             y_.resize(rows, kModelOutputs);
             Eigen::Index r = 0;
             for (std::size_t k = first; k < last; ++k) {
@@ -217,7 +218,7 @@ TrainingResult trainModel(SequenceModel& model, const TrainingData& data, const 
                           const std::function<void(const EpochReport&)>& onEpoch)
 {
     const auto started = std::chrono::steady_clock::now();
-    validate(data, settings);
+    validate(data, settings, model.inputCount());
     TrainingResult result;
 
     const TrajectorySplit split = splitTrajectories(data.trajectories.size(), settings.validationShare, settings.seed);

@@ -18,6 +18,7 @@ void registerReproduce(CLI::App& app, int& exitCode)
     registerReproduceValidation(*reproduce, exitCode);
     registerReproduceControl(*reproduce, exitCode);
     registerReproduceLearning(*reproduce, exitCode);
+    registerReproduceAblation(*reproduce, exitCode);
 }
 
 } // namespace arco::cli

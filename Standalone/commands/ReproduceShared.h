@@ -18,5 +18,6 @@ void printTable(const ResultTable& rows, bool json);
 void registerReproduceValidation(CLI::App& reproduce, int& exitCode);
 void registerReproduceControl(CLI::App& reproduce, int& exitCode);
 void registerReproduceLearning(CLI::App& reproduce, int& exitCode);
+void registerReproduceAblation(CLI::App& reproduce, int& exitCode);
 
 } // namespace arco::cli

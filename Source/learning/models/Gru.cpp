@@ -8,12 +8,13 @@
 
 namespace arco::models {
 
-Gru::Gru(int units) : units_(units)
+Gru::Gru(int units, int inputs) : units_(units)
 {
+    setInputCount(inputs);
     if (units < 1)
         throw std::invalid_argument("Gru needs at least one unit");
     const int gates = 3 * units;
-    wi_ = layout_.add("W_i", gates, kModelInputs);
+    wi_ = layout_.add("W_i", gates, inputs_);
     wh_ = layout_.add("W_h", gates, units);
     bi_ = layout_.add("b_i", gates, 1);
     bh_ = layout_.add("b_h", gates, 1);
@@ -130,7 +131,7 @@ void Gru::step(const double* input, double* output)
     // No allocation: matrix-vector products into vectors sized at construction, elementwise
     // expressions evaluated in place, the candidate written over the input-side scratch.
     const int n = units_;
-    giStep_.noalias() = view(parameters_, wi_) * ConstVectorView(input, kModelInputs);
+    giStep_.noalias() = view(parameters_, wi_) * ConstVectorView(input, inputs_);
     giStep_ += vectorView(parameters_, bi_);
     ghStepVec_.noalias() = view(parameters_, wh_) * state_;
     ghStepVec_ += vectorView(parameters_, bh_);

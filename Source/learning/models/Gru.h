@@ -27,7 +27,7 @@ public:
     // forget-gate bias of 1, Jozefowicz et al. 2015); every other bias starts at zero.
     static constexpr double kUpdateGateBias = 1.0;
 
-    explicit Gru(int units = kPaperUnits);
+    explicit Gru(int units = kPaperUnits, int inputs = kModelInputs);
 
     Architecture architecture() const override { return Architecture::Gru; }
     void initialise(std::mt19937_64& rng) override;

@@ -9,13 +9,13 @@
 
 namespace arco::models {
 
-MinGru::MinGru(int layers, int width) : width_(width)
+MinGru::MinGru(int layers, int width, int inputs) : width_(width)
 {
+    setInputCount(inputs);
     if (layers < 1 || layers > 3)
         throw std::invalid_argument("MinGru: the architectures name 1, 2 or 3 layers, got " + std::to_string(layers));
     if (width < 1)
         throw std::invalid_argument("MinGru needs at least one unit per layer");
-    int inputs = kModelInputs;
     layers_.resize(static_cast<std::size_t>(layers));
     for (std::size_t l = 0; l < layers_.size(); ++l) {
         const std::string prefix = "layer" + std::to_string(l + 1) + ".";
@@ -141,7 +141,7 @@ void MinGru::step(const double* input, double* output)
     // No allocation: matrix-vector products into vectors sized at construction; each layer reads
     // the one below in place.
     const double* in = input;
-    Eigen::Index inSize = kModelInputs;
+    Eigen::Index inSize = inputs_;
     for (Layer& layer : layers_) {
         const ConstVectorView x(in, inSize);
         layer.gateStep.noalias() = view(parameters_, layer.wg) * x;

@@ -34,7 +34,7 @@ public:
     static constexpr double kGateBias = -1.0;
 
     // layers in 1..3 (the paper's MinGru, MinGru2, MinGru3), width >= 1 units per layer.
-    MinGru(int layers, int width);
+    MinGru(int layers, int width, int inputs = kModelInputs);
 
     Architecture architecture() const override;
     void initialise(std::mt19937_64& rng) override;

@@ -9,13 +9,14 @@
 
 namespace arco::models {
 
-Mlp::Mlp(std::vector<int> hiddenWidths)
+Mlp::Mlp(std::vector<int> hiddenWidths, int inputs)
 {
+    setInputCount(inputs);
     // No hidden layer is allowed: the readout alone is the linear map of Table "capacity".
     for (int width : hiddenWidths)
         if (width < 1)
             throw std::invalid_argument("Mlp hidden widths must be positive, got " + std::to_string(width));
-    int in = kModelInputs;
+    int in = inputs_;
     for (std::size_t l = 0; l < hiddenWidths.size(); ++l) {
         const std::string prefix = "layer" + std::to_string(l + 1) + ".";
         const int out = hiddenWidths[l];
@@ -74,7 +75,7 @@ void Mlp::step(const double* input, double* output)
     // No allocation: every product writes into a vector sized at construction (stepHidden_) or into
     // the caller's output, and Eigen's matrix-vector kernel reads contiguous operands in place.
     const double* in = input;
-    Eigen::Index inSize = kModelInputs;
+    Eigen::Index inSize = inputs_;
     for (std::size_t l = 0; l + 1 < layers_.size(); ++l) {
         Eigen::VectorXd& h = stepHidden_[l];
         h.noalias() = view(parameters_, layers_[l].w) * ConstVectorView(in, inSize);

@@ -18,7 +18,7 @@ namespace arco::models {
 class Mlp final : public ModelBase {
 public:
     static constexpr int kPaperHidden = 32;
-    explicit Mlp(std::vector<int> hiddenWidths = {kPaperHidden, kPaperHidden});
+    explicit Mlp(std::vector<int> hiddenWidths = {kPaperHidden, kPaperHidden}, int inputs = kModelInputs);
 
     Architecture architecture() const override { return Architecture::Mlp; }
     void initialise(std::mt19937_64& rng) override;

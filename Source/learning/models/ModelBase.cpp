@@ -7,9 +7,16 @@ namespace arco::models {
 
 void ModelBase::beginForward(const Eigen::MatrixXd& x, int batchSize)
 {
-    checkBatchShape(x, batchSize, kModelInputs);
+    checkBatchShape(x, batchSize, inputs_);
     batch_ = batchSize;
     steps_ = static_cast<int>(x.rows() / batchSize);
+}
+
+void ModelBase::setInputCount(int inputs)
+{
+    if (inputs < 1)
+        throw std::invalid_argument("a model needs at least one input, got " + std::to_string(inputs));
+    inputs_ = inputs;
 }
 
 void ModelBase::beginBackward(const Eigen::MatrixXd& dLossdY, const Eigen::VectorXd& gradient) const

@@ -26,6 +26,7 @@ public:
 
     Eigen::MatrixXd forward(const Eigen::MatrixXd& x) final { return forwardBatch(x, 1); }
     void backward(const Eigen::MatrixXd& dLossdY, Eigen::VectorXd& gradient) final { backwardBatch(dLossdY, gradient); }
+    int inputCount() const final { return inputs_; }
 
 protected:
     // Call once the layout is complete: sizes the flat vector (zeros until initialise()).
@@ -36,7 +37,12 @@ protected:
     // Checks dLossdY and the gradient against the last forward pass.
     void beginBackward(const Eigen::MatrixXd& dLossdY, const Eigen::VectorXd& gradient) const;
 
+    // Sets the input width (>= 1) before the layout is built; the constructors take it as an optional
+    // last argument whose default, kModelInputs, is the paper's 7 features.
+    void setInputCount(int inputs);
+
     ParameterLayout layout_;
+    int inputs_ = kModelInputs;
     int batch_ = 0;  // B of the last forward pass (0: none yet)
     int steps_ = 0;  // T
     int columns() const { return batch_ * steps_; }

@@ -9,13 +9,14 @@
 
 namespace arco::models {
 
-Ssm::Ssm(int heads, int stateWidth, int encoderWidth)
+Ssm::Ssm(int heads, int stateWidth, int encoderWidth, int inputs)
     : heads_(heads), stateWidth_(stateWidth), encoderWidth_(encoderWidth)
 {
+    setInputCount(inputs);
     if (heads < 1 || stateWidth < 1 || encoderWidth < 1)
         throw std::invalid_argument("Ssm needs at least one head, one state and one encoder unit");
     const int K = heads, S = stateWidth, E = encoderWidth;
-    we_ = layout_.add("W_e", E, kModelInputs);
+    we_ = layout_.add("W_e", E, inputs_);
     be_ = layout_.add("b_e", E, 1);
     wu_ = layout_.add("W_u", K, E);
     wd_ = layout_.add("W_d", K, E);
@@ -178,7 +179,7 @@ void Ssm::step(const double* input, double* output)
     // straight into the readout's input, elementwise updates in place.
     const int K = heads_, S = stateWidth_, E = encoderWidth_;
     auto e = readoutStep_.tail(E);
-    e.noalias() = view(parameters_, we_) * ConstVectorView(input, kModelInputs);
+    e.noalias() = view(parameters_, we_) * ConstVectorView(input, inputs_);
     e += vectorView(parameters_, be_);
     e.array() = tanhViaExp(e.array());
     uStep_.noalias() = view(parameters_, wu_) * e;

@@ -47,7 +47,8 @@ public:
     static constexpr double kFastStep = 0.1;       // the upper end of Mamba's default step range
     static constexpr double kSlowStep = 0.01;
 
-    explicit Ssm(int heads = kPaperHeads, int stateWidth = kPaperStateWidth, int encoderWidth = kPaperEncoderWidth);
+    explicit Ssm(int heads = kPaperHeads, int stateWidth = kPaperStateWidth, int encoderWidth = kPaperEncoderWidth,
+                 int inputs = kModelInputs);
 
     Architecture architecture() const override { return Architecture::Ssm; }
     void initialise(std::mt19937_64& rng) override;
