@@ -58,7 +58,8 @@ Cell cellOf(const AblationRun& run, Architecture a, int string, int condition)
             continue;
         cell.parameters = f.parameters;
         for (const RetrainResult& g : run.fits) {
-            if (g.job.shape.architecture != a || g.job.stringIndex != string || g.job.condition != 0 || g.job.seed != f.job.seed)
+            const std::uint64_t pairedSeed = condition == kNullCondition ? f.job.seed - kNullSeedOffset : f.job.seed;
+            if (g.job.shape.architecture != a || g.job.stringIndex != string || g.job.condition != 0 || g.job.seed != pairedSeed)
                 continue;
             for (std::size_t k = 0; k < f.episodes.size(); ++k) {
                 full.push_back(g.episodes[k].helmholtzPercent);
@@ -94,13 +95,14 @@ AblationRun runAblation(const std::array<TrainingData, 4>& data, const AblationS
     std::vector<RetrainJob> jobs;
     for (Architecture a : settings.architectures)
         for (int s = 0; s < 4; ++s)
-            for (int condition = 0; condition <= static_cast<int>(kAblationGroups.size()); ++condition)
+            for (int condition = 0; condition <= (settings.nullControl ? kNullCondition : kNullCondition - 1); ++condition)
                 for (std::uint64_t seed : settings.seeds) {
+                    const bool full = condition == 0 || condition == kNullCondition;
                     std::vector<int> columns =
-                        condition == 0 ? allFeatures()
-                                       : featuresWithout(kAblationGroups[static_cast<std::size_t>(condition - 1)]);
+                        full ? allFeatures() : featuresWithout(kAblationGroups[static_cast<std::size_t>(condition - 1)]);
                     const ModelShape shape{a, 0, static_cast<int>(columns.size())};
-                    jobs.push_back({shape, std::move(columns), s, seed, condition});
+                    const std::uint64_t trainingSeed = condition == kNullCondition ? seed + kNullSeedOffset : seed;
+                    jobs.push_back({shape, std::move(columns), s, trainingSeed, condition});
                 }
     return runRetrainJobs(data, std::move(starts), jobs, settings.training, settings.threads, progress);
 }
@@ -163,6 +165,39 @@ ResultTable ablationRows(const AblationRun& run, const AblationSettings& setting
                         "cells in which removing " + std::string(featureGroupName(group)) + " hurts", "cells",
                         cells[g] == 16 ? ResultValue(kPaperHurts[g]) : ResultValue(std::monostate{}),
                         static_cast<double>(hurts[g]), verdict + (cells[g] == 16 ? "" : "; the paper counts 16 cells")});
+    }
+
+    // The null control: what retraining with another seed alone does to each cell.
+    std::vector<double> nulls;
+    for (int s = 0; s < 4; ++s)
+        for (Architecture a : settings.architectures) {
+            const Cell cell = cellOf(run, a, s, kNullCondition);
+            if (cell.episodes == 0)
+                continue;
+            nulls.push_back(cell.value());
+            rows.push_back({std::string("ablation.") + kOpenStrings[static_cast<std::size_t>(s)].name + "." +
+                                std::string(architectureId(a)) + ".null",
+                            "full minus the same full model retrained with seed + 1000 (retraining noise)", "points",
+                            std::monostate{}, cell.value(),
+                            formatText("full %.1f%%, reseeded %.1f%% (paired p = %.3f); not in the paper: an ablation entry "
+                                       "of this size is what retraining alone produces; ",
+                                       cell.full, cell.ablated, signFlipPValue(cell.differences)) +
+                                protocol});
+        }
+    if (!nulls.empty()) {
+        double squares = 0.0, largest = 0.0;
+        for (double v : nulls) {
+            squares += v * v;
+            largest = std::max(largest, std::fabs(v));
+        }
+        const double rms = std::sqrt(squares / static_cast<double>(nulls.size()));
+        const std::string note = formatText("over %zu cells; the same model, the same data and starts, another training seed: "
+                                            "entries of Table 'ablation' smaller than this are not distinguishable from "
+                                            "reseeding at one fit per cell",
+                                            nulls.size());
+        rows.push_back({"ablation.null.rms", "root mean square of the retraining-noise differences", "points",
+                        std::monostate{}, rms, note});
+        rows.push_back({"ablation.null.max", "largest retraining-noise difference", "points", std::monostate{}, largest, note});
     }
 
     std::vector<double> perString, perArch;

@@ -22,25 +22,31 @@ struct AblationSettings {
     // mean over seeds of the paired difference.
     std::vector<std::uint64_t> seeds{1};
     int randomStarts = 6;            // the paper's six, beside the four named starts
+    bool nullControl = true;         // also fit the reseeded full model (kNullCondition)
     std::uint64_t startSeed = 1;     // the stream the random starts are drawn from
     TrainingSettings training;       // its seed is replaced by each of `seeds`
     unsigned threads = 0;
 };
 
-// Condition 0 is the full model; 1 + g removes kAblationGroups[g].
+// Condition 0 is the full model; 1 + g removes kAblationGroups[g]; kNullCondition is the full model
+// again, retrained with seed + kNullSeedOffset: its difference from the full model is what retraining
+// alone does to a cell, the yardstick for the ablation entries (the paper gives no such control).
 inline constexpr std::array<FeatureGroup, 3> kAblationGroups{FeatureGroup::StringState, FeatureGroup::PreviousCommands,
                                                              FeatureGroup::StrokePosition};
+inline constexpr int kNullCondition = 4;
+inline constexpr std::uint64_t kNullSeedOffset = 1000;
 
 // Ten starts per string; job.condition of each fit is 0 (full) or 1 + the removed group's index.
 using AblationRun = RetrainRun;
 
-// The jobs (architectures x 4 strings x (1 + 3) conditions x seeds) and their results.
+// The jobs (architectures x 4 strings x (1 + 3 [+ 1 null]) conditions x seeds) and their results.
 AblationRun runAblation(const std::array<TrainingData, 4>& data, const AblationSettings& settings,
                         const std::function<void(int done, int total)>& progress = {});
 
 // ablation.<S>.<arch>.<state|commands|position>: full minus ablated mean Helmholtz %, in points;
-// then the table's readings: ablation.hurts.<group> (cells where removing the group hurts),
-// ablation.pooled.state.<S>, ablation.spread.state.strings|architectures.
+// ablation.<S>.<arch>.null (full minus the reseeded full model); then the table's readings:
+// ablation.hurts.<group> (cells where removing the group hurts), ablation.pooled.state.<S>,
+// ablation.spread.state.strings|architectures, ablation.null.rms|max.
 ResultTable ablationRows(const AblationRun& run, const AblationSettings& settings);
 
 } // namespace arco

@@ -39,6 +39,7 @@ struct RetrainOptions {
     std::string architectures;
     std::string budgets = "1.4k,3k,6k,12k";
     int starts = 6;            // ablation: random starts beside the four named ones
+    bool noNull = false;       // ablation: skip the reseeded full model
     std::uint64_t startSeed = 1;
     int maxEpochs = TrainingSettings{}.maxEpochs;
 };
@@ -206,18 +207,22 @@ int runAblationCommand(const RetrainOptions& o)
     requireRange("--starts", o.starts, 0, 100);
     settings.randomStarts = o.starts;
     settings.startSeed = o.startSeed;
+    settings.nullControl = !o.noNull;
     settings.training = trainingSettings(o);
     settings.threads = o.threads;
     OutputSet outputs;
     AtomicFile* csv = episodeCsv(outputs, o, "ablation-episodes.csv");
 
     const std::array<TrainingData, 4> data = loadTrainingData(o);
-    const std::size_t total = settings.architectures.size() * 4 * (1 + kAblationGroups.size()) * settings.seeds.size();
+    const std::size_t conditions = 1 + kAblationGroups.size() + (settings.nullControl ? 1 : 0);
+    const std::size_t total = settings.architectures.size() * 4 * conditions * settings.seeds.size();
     Progress progress("reproduce ablation (fits)", total, !o.quiet);
     const AblationRun run = runAblation(data, settings, [&](int, int) { progress.advance(); });
     progress.finish();
     return finish(o, ablationRows(run, settings), settings.training, outputs, csv, run, "removed", [](int c) {
-        return c == 0 ? std::string("none") : std::string(featureGroupId(kAblationGroups[static_cast<std::size_t>(c - 1)]));
+        if (c == 0 || c == kNullCondition)
+            return std::string(c == 0 ? "none" : "none-reseeded");
+        return std::string(featureGroupId(kAblationGroups[static_cast<std::size_t>(c - 1)]));
     });
 }
 
@@ -268,6 +273,8 @@ void registerReproduceAblation(CLI::App& reproduce, int& exitCode)
     ablation->add_option("--starts", a->starts, "Random starts from the command box beside the four named ones")
         ->capture_default_str();
     addSeedOption(ablation, "--start-seed", a->startSeed, "Seed of the random starts");
+    ablation->add_flag("--no-null", a->noNull,
+                       "Skip the null control (the full model retrained with seed + 1000; 16 fewer fits)");
     ablation->callback([a, &exitCode] { exitCode = runAblationCommand(*a); });
 
     auto b = std::make_shared<RetrainOptions>();

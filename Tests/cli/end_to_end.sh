@@ -209,6 +209,16 @@ else
   fail "episode --json failed: $out"
 fi
 
+# reproduce ablation / budget refuse bad lists before any fit (docs/ablation.md).
+expect_refused "--seeds" reproduce ablation --seeds 1,18446744073709551616
+expect_refused "--seeds" reproduce budget --seeds 1,1
+expect_refused "--budgets" reproduce budget --budgets 5k
+expect_refused "--archs" reproduce ablation --archs gru,bogus
+for c in "reproduce ablation" "reproduce budget"; do
+  # shellcheck disable=SC2086
+  "$arco" $c --help >/dev/null 2>&1 && pass || fail "arco $c --help failed"
+done
+
 # Every command has --help.
 for c in "simulate" "map" "episode" "train" "reproduce" "reproduce validation" "reproduce map" "reproduce baselines" \
          "reproduce ladder" "reproduce results" "reproduce board" "reproduce cost" "bench"; do
