@@ -18,6 +18,7 @@
 #include "experiments/RetrainedFits.h"
 #include "learning/FeatureSubset.h"
 #include "learning/ModelSizing.h"
+#include "learning/NeuralController.h"
 #include "learning/Trainer.h"
 
 using namespace arco;
@@ -208,4 +209,24 @@ TEST_CASE("the paired sign-flip test", "[ablation]")
     CHECK(std::isnan(signFlipPValue({})));
     CHECK(meanOf({1.0, 2.0, 6.0}) == Approx(3.0));
     CHECK(sampleStandardDeviation({1.0, 3.0}) == Approx(std::sqrt(2.0)));
+}
+
+TEST_CASE("the full-feature subset controller answers as the neural controller", "[ablation]")
+{
+    // The ablation's full condition goes through SubsetController; it must be the board's controller.
+    const TrainingData data = toyData();
+    TrainingSettings settings;
+    settings.maxEpochs = 5;
+    std::unique_ptr<SequenceModel> a = makeModel(Architecture::Gru), b = makeModel({Architecture::Gru, 0, kModelInputs});
+    const TrainingResult fitA = trainModel(*a, data, settings), fitB = trainModel(*b, selectFeatures(data, allFeatures()), settings);
+    REQUIRE(a->parameters() == b->parameters());
+    NeuralController board(std::move(a), modelScaling(fitA.inputs, fitA.outputs));
+    SubsetController subset(std::move(b), allFeatures(), fitB.inputs, fitB.outputs);
+    const ControlContext context{0.3, 1.2, 0.25, nullptr, CommandBox{}};
+    for (int step = 0; step < 5; ++step) {
+        const ControlFeatures z{0.1 * step, 1.0 + step % 2, 0.8, 2.0 - step, 0.1, 1.2, 0.25};
+        const ControlIncrement x = board.decide(z, context), y = subset.decide(z, context);
+        CHECK(x.frogForce == y.frogForce);
+        CHECK(x.bowSpeed == y.bowSpeed);
+    }
 }
