@@ -23,6 +23,7 @@ void registerReproduce(CLI::App& app, int& exitCode)
     registerReproduceFingering(*reproduce, exitCode);
     registerReproduceAcoustics(*reproduce, exitCode);
     registerReproduceRobustness(*reproduce, exitCode);
+    registerReproduceAblation(*reproduce, exitCode);
 }
 
 } // namespace arco::cli

@@ -23,5 +23,6 @@ void registerReproduceSchelleng(CLI::App& reproduce, int& exitCode);
 void registerReproduceFingering(CLI::App& reproduce, int& exitCode);
 void registerReproduceAcoustics(CLI::App& reproduce, int& exitCode);
 void registerReproduceRobustness(CLI::App& reproduce, int& exitCode);
+void registerReproduceAblation(CLI::App& reproduce, int& exitCode);
 
 } // namespace arco::cli
