@@ -19,6 +19,15 @@ option(ARCO_NATIVE "Tune for the build machine (-march=native)" OFF)
 option(ARCO_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ARCO_BUILD_PLUGIN "Build the JUCE plugin (VST3, LV2, Standalone; needs Debian's juce-modules-source)" ON)
 
+# A compiler cache, when the machine has one (scripts/install-deps.sh installs it): rebuilds after a
+# branch switch, and the sanitizer build's objects across clones, come from the cache. The base
+# directory makes the cached paths relative, so two clones of the project share one cache.
+find_program(ARCO_CCACHE ccache)
+if(ARCO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
+      CCACHE_NOHASHDIR=1 ${ARCO_CCACHE})
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 # The plugin is a shared object that links the engine's static libraries: they are compiled as
 # position-independent code, without the interposition that would stop GCC inlining across them.

@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  ccache               # compiler cache (the build uses it when present)
   libeigen3-dev        # linear algebra (engine)
   catch2               # tests (v2.13)
   libsndfile1-dev      # WAV I/O
