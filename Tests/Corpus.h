@@ -10,11 +10,14 @@
 #include <catch2/catch.hpp>
 
 #include <cstddef>
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "util/SplitMix64.h"
 
@@ -65,10 +68,85 @@ inline void addForeignFiles(std::vector<Variant>& out, const std::string& text, 
     out.push_back({"8 MB appended", text + std::string(8u << 20, 'x'), ""});
 }
 
+// The path of a JSON pointer as the readers name a field: "/notes/0/time" -> "notes[0].time".
+inline std::string fieldPath(const std::string& pointer)
+{
+    std::string out;
+    std::size_t at = 1;
+    while (at <= pointer.size() && at > 0) {
+        const std::size_t next = pointer.find('/', at);
+        const std::string token = pointer.substr(at, next == std::string::npos ? std::string::npos : next - at);
+        const bool index = !token.empty() && token.find_first_not_of("0123456789") == std::string::npos;
+        out += index ? "[" + token + "]" : (out.empty() ? "" : ".") + token;
+        at = next == std::string::npos ? 0 : next + 1;
+    }
+    return out;
+}
+
+// What a hostile JSON file does, at up to `leaves` places of the document spread over it (every
+// place gets every hazard):
+//   - a value nested 100,000 levels deep (arrays, objects), in a file of a few hundred KB;
+//   - the key given twice, with the same and with another value (the reader must name the field);
+//   - numbers no double holds (1e309, -1e400), integers past 64 bits;
+//   - the non-finite words JSON does not have (NaN, Infinity, -Infinity, nan).
+inline void addJsonHazards(std::vector<Variant>& out, const std::string& text, std::size_t leaves)
+{
+    const nlohmann::json document = nlohmann::json::parse(text);
+    const nlohmann::json flat = document.flatten();
+    const std::size_t stride = std::max<std::size_t>(1, flat.size() / std::max<std::size_t>(1, leaves));
+    const std::string marker = "\"@@hazard@@\"";
+    const std::vector<std::string> tokens = {"NaN", "Infinity", "-Infinity", "nan", "1e309", "-1e400",
+                                             "18446744073709551616", "-9223372036854775809", "1e999999999"};
+    const std::string deepArray = std::string(100000, '[') + std::string(100000, ']');
+    std::string deepObject;
+    for (int k = 0; k < 30000; ++k)
+        deepObject += "{\"a\":";
+    deepObject += "1" + std::string(30000, '}');
+    std::size_t k = 0;
+    for (auto it = flat.begin(); it != flat.end(); ++it, ++k) {
+        if (k % stride != 0)
+            continue;
+        const nlohmann::json::json_pointer pointer(it.key());
+        nlohmann::json changed = document;
+        changed[pointer] = "@@hazard@@";
+        const std::string dumped = changed.dump();
+        const std::size_t at = dumped.find(marker);
+        const auto with = [&](const std::string& token) {
+            return dumped.substr(0, at) + token + dumped.substr(at + marker.size());
+        };
+        const std::string field = fieldPath(it.key());
+        for (const std::string& token : tokens)
+            out.push_back({field + " = " + token, with(token), ""});
+        if (k / stride < 4) {  // each deep file is large: a few places suffice
+            out.push_back({field + " nested 100000 deep", with(deepArray), ""});
+            out.push_back({field + " objects nested 30000 deep", with(deepObject), ""});
+        }
+        // The key twice: "k":v,"k":v. The last key of the path is the one repeated.
+        const std::string parent = it.key().substr(0, it.key().rfind('/'));
+        if (changed[nlohmann::json::json_pointer(parent.empty() ? "" : parent)].is_object()) {
+            const std::string key = it.key().substr(it.key().rfind('/') + 1);
+            const std::string quoted = nlohmann::json(key).dump() + ":";
+            const std::size_t keyAt = dumped.rfind(quoted, at);
+            if (keyAt != std::string::npos && keyAt + quoted.size() == at) {
+                const std::string value = it.value().dump();
+                out.push_back({field + " given twice", with(value + "," + quoted + value), field});
+                out.push_back({field + " given twice, the second different", with(value + "," + quoted + "[]"), field});
+            }
+        }
+    }
+}
+
 struct Tally {
     int variants = 0;
     int rejected = 0;
     int identical = 0;
+    Tally& operator+=(const Tally& o)
+    {
+        variants += o.variants;
+        rejected += o.rejected;
+        identical += o.identical;
+        return *this;
+    }
 };
 
 // A rejection message that is safe to print and says where: it names `source` (and `mustName`),

@@ -187,6 +187,7 @@ TEST_CASE("a corpus of damaged controller files: each is rejected naming its fie
             arco::testing::addTruncations(corpus, text, 40, 60);
             arco::testing::addByteFlips(corpus, text, 400, 21);
             arco::testing::addForeignFiles(corpus, text, 22);
+            arco::testing::addJsonHazards(corpus, text, 30);
         }
         addFieldMutations(corpus, document);
         addShapeMutations(corpus, document);

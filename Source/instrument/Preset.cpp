@@ -5,11 +5,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "instrument/Instrument.h"
+#include "learning/JsonField.h"
+#include "util/BoundedFile.h"
+#include "util/Excerpt.h"
 #include "util/ResourceLocator.h"
 
 namespace arco {
@@ -20,6 +21,7 @@ using nlohmann::json;
 
 constexpr std::size_t kMaxPresetBytes = 1 << 20;
 constexpr std::size_t kMaxTextLength = 200;
+constexpr int kMaxPresetDepth = 4;  // a preset is two levels deep: {"parameters": {...}}
 
 [[noreturn]] void reject(const std::string& source, const std::string& field, const std::string& what)
 {
@@ -33,14 +35,8 @@ std::string lower(std::string_view s)
     return out;
 }
 
-// A short, printable excerpt of a JSON value for a message.
-std::string excerpt(const json& value)
-{
-    std::string text = value.dump();
-    if (text.size() > 40)
-        text = text.substr(0, 40) + "...";
-    return text;
-}
+// A short, printable excerpt of a JSON value for a message (never the dump of a structure).
+std::string excerpt(const json& value) { return describeJson(value); }
 
 std::string text(const json& j, const char* key, const std::string& source, bool required)
 {
@@ -96,18 +92,13 @@ Preset parsePreset(std::string_view textIn, const std::string& source)
 {
     if (textIn.size() > kMaxPresetBytes)
         reject(source, "file", "larger than " + std::to_string(kMaxPresetBytes) + " bytes");
-    json j;
-    try {
-        j = json::parse(textIn.begin(), textIn.end());
-    } catch (const json::exception& e) {
-        reject(source, "JSON", std::string(e.what()).substr(0, 160));
-    }
+    const json j = parseJsonFile(std::string(textIn), "preset '" + source + "'", kMaxPresetDepth);
     if (!j.is_object())
         reject(source, "file", "expected a JSON object");
     for (const auto& item : j.items())
         if (item.key() != "format" && item.key() != "version" && item.key() != "name" && item.key() != "description" &&
             item.key() != "parameters")
-            reject(source, item.key().substr(0, 40), "unknown field");
+            reject(source, escapedName(item.key()), "unknown field");
     if (text(j, "format", source, true) != "arco-preset")
         reject(source, "format", "expected \"arco-preset\"");
     if (!j.contains("version"))
@@ -127,7 +118,7 @@ Preset parsePreset(std::string_view textIn, const std::string& source)
     for (const auto& item : parameters.items()) {
         const ParameterInfo* p = findParameter(item.key());
         if (!p)
-            reject(source, "parameters." + item.key().substr(0, 40), "unknown parameter");
+            reject(source, "parameters." + escapedName(item.key()), "unknown parameter");
         preset.values[static_cast<std::size_t>(p->id)] = parameterValue(*p, item.value(), source);
     }
     return preset;
@@ -135,15 +126,8 @@ Preset parsePreset(std::string_view textIn, const std::string& source)
 
 Preset loadPreset(const std::filesystem::path& path)
 {
-    std::error_code error;
-    if (std::filesystem::is_directory(path, error))
-        throw std::runtime_error("preset '" + path.string() + "' is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw std::runtime_error("cannot read preset '" + path.string() + "'");
-    std::ostringstream content;
-    content << in.rdbuf();
-    return parsePreset(content.str(), path.string());
+    // The size is checked before the first byte is read: a 2 GiB file costs nothing to refuse.
+    return parsePreset(readBoundedFile(path, kMaxPresetBytes, "preset"), path.string());
 }
 
 std::string formatPreset(const Preset& preset)

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
+#include <vector>
 
+#include "util/BoundedFile.h"
 #include "util/Excerpt.h"
 
 namespace arco {
@@ -12,18 +15,92 @@ namespace {
 
 using nlohmann::json;
 
-// nlohmann reports where a syntax error is only inside what(), and where a number overflows not at
-// all; its SAX interface hands the position to parse_error, so the DOM builder is extended to keep it.
-struct PositionedParser : nlohmann::detail::json_sax_dom_parser<json> {
-    using json_sax_dom_parser::json_sax_dom_parser;
-    std::size_t errorOffset = 0;
+// The DOM builder, with what nlohmann's own parser does not check: where a syntax error is (it
+// reports it only inside what(), and a number that overflows not at all; its SAX interface hands the
+// position to parse_error), and a key given twice in one object, which nlohmann would let the last
+// one win. The path of every value is kept, so a duplicate is named as a field ("notes[2].time").
+class CheckedBuilder {
+public:
+    explicit CheckedBuilder(json& result) : dom_(result) {}
 
+    std::size_t errorOffset = 0;
+    std::string duplicateKey;  // the path of the first key given twice, when parsing stopped there
+
+    bool null() { return value(dom_.null()); }
+    bool boolean(bool v) { return value(dom_.boolean(v)); }
+    bool number_integer(json::number_integer_t v) { return value(dom_.number_integer(v)); }
+    bool number_unsigned(json::number_unsigned_t v) { return value(dom_.number_unsigned(v)); }
+    bool number_float(json::number_float_t v, const std::string& s) { return value(dom_.number_float(v, s)); }
+    bool string(std::string& v) { return value(dom_.string(v)); }
+    bool binary(json::binary_t& v) { return value(dom_.binary(v)); }
+    bool start_object(std::size_t n)
+    {
+        frames_.push_back({true, 0, {}, {}});
+        return dom_.start_object(n);
+    }
+    bool key(std::string& k)
+    {
+        Frame& f = frames_.back();
+        if (!f.keys.insert(k).second) {
+            f.current = k;
+            duplicateKey = path();
+            return false;
+        }
+        f.current = k;
+        return dom_.key(k);
+    }
+    bool end_object()
+    {
+        frames_.pop_back();
+        return value(dom_.end_object());
+    }
+    bool start_array(std::size_t n)
+    {
+        frames_.push_back({false, 0, {}, {}});
+        return dom_.start_array(n);
+    }
+    bool end_array()
+    {
+        frames_.pop_back();
+        return value(dom_.end_array());
+    }
     template <class Exception>
     bool parse_error(std::size_t position, const std::string& token, const Exception& ex)
     {
         errorOffset = position;
-        return json_sax_dom_parser::parse_error(position, token, ex);
+        return dom_.parse_error(position, token, ex);
     }
+
+private:
+    struct Frame {
+        bool object;
+        std::size_t index;           // arrays: the element being read
+        std::string current;         // objects: the key being read
+        std::set<std::string> keys;  // objects: the keys seen
+    };
+
+    // After a whole value: the next one in an array has the next index.
+    bool value(bool ok)
+    {
+        if (!frames_.empty() && !frames_.back().object)
+            ++frames_.back().index;
+        return ok;
+    }
+
+    std::string path() const
+    {
+        std::string p;
+        for (const Frame& f : frames_) {
+            if (f.object)
+                p += (p.empty() ? "" : ".") + f.current.substr(0, 60);
+            else
+                p += "[" + std::to_string(f.index) + "]";
+        }
+        return p;
+    }
+
+    nlohmann::detail::json_sax_dom_parser<json> dom_;
+    std::vector<Frame> frames_;
 };
 
 [[noreturn]] void rejectAt(const std::string& text, std::size_t offset, const std::string& file, const std::string& why)
@@ -32,9 +109,9 @@ struct PositionedParser : nlohmann::detail::json_sax_dom_parser<json> {
     const std::size_t lineStart = offset == 0 ? 0 : text.rfind('\n', offset - 1);
     const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
     const std::size_t column = lineStart == std::string::npos || offset == 0 ? offset + 1 : offset - lineStart;
-    const std::size_t from = offset > 20 ? offset - 20 : 0;
+    const std::size_t from = offset > 12 ? offset - 12 : 0;
     throw std::runtime_error(file + ": not valid JSON at line " + std::to_string(line) + ", column " + std::to_string(column) +
-                             ": " + why + ", near " + excerpt(std::string_view(text).substr(from, 40), 4 * 40));
+                             ": " + why + ", near " + excerpt(std::string_view(text).substr(from, 24), 4 * 24));
 }
 
 // nlohmann's what() without its "[json.exception...]" tag, position and echoed token (the token
@@ -76,16 +153,36 @@ void checkNesting(const std::string& text, const std::string& file, int maxDepth
 
 } // namespace
 
+json readJsonFile(const std::filesystem::path& path, std::uintmax_t maxBytes, const std::string& what, int maxDepth)
+{
+    return parseJsonFile(readBoundedFile(path, maxBytes, what), what + " '" + path.string() + "'", maxDepth);
+}
+
 json parseJsonFile(const std::string& text, const std::string& file, int maxDepth)
 {
+    // A file that is not JSON at all (a binary, /etc/shadow) is refused without quoting any of it:
+    // its bytes are none of the message's business.
+    const std::size_t first = text.find_first_not_of(" \t\r\n");
+    if (first == std::string::npos)
+        throw std::runtime_error(file + ": not valid JSON at line 1: the file is empty");
+    if (text[first] != '{' && text[first] != '[')
+        throw std::runtime_error(file + ": not valid JSON at line " +
+                                 std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(first), '\n')) +
+                                 ": it does not begin with '{'");
     checkNesting(text, file, maxDepth);
     json result;
-    PositionedParser parser(result);
+    CheckedBuilder builder(result);
+    bool complete = false;
     try {
-        json::sax_parse(text, &parser);
+        complete = json::sax_parse(text, &builder);
     } catch (const json::exception& e) {
-        rejectAt(text, parser.errorOffset, file, reasonOf(e.what()));
+        rejectAt(text, builder.errorOffset, file, reasonOf(e.what()));
     }
+    if (!builder.duplicateKey.empty())
+        throw std::runtime_error(file + ": field '" + escapedName(builder.duplicateKey, 80) +
+                                 "' is given twice (each field may appear once)");
+    if (!complete)
+        throw std::runtime_error(file + ": not valid JSON");
     return result;
 }
 

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <initializer_list>
 #include <string>
 
@@ -17,7 +18,15 @@ namespace arco {
 // near '<excerpt>'") a syntax error, a number too large for a double (1e400, which nlohmann
 // reports without a position) and nesting deeper than `maxDepth`, which no file of ours has and
 // which costs memory per level.
+// A key given twice in one object is refused too, naming the field ("<file>: field 'notes[2].time'
+// is given twice"): nlohmann would let the last one win. No message quotes more than a short,
+// escaped excerpt of the file, and none is nlohmann's own text (which echoes the file's bytes).
 nlohmann::json parseJsonFile(const std::string& text, const std::string& file, int maxDepth);
+
+// readBoundedFile (the size checked before the first byte is read), then parseJsonFile with the
+// file named as "<what> '<path>'".
+nlohmann::json readJsonFile(const std::filesystem::path& path, std::uintmax_t maxBytes, const std::string& what,
+                            int maxDepth);
 
 class JsonField {
 public:

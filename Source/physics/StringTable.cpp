@@ -1,4 +1,5 @@
 #include "physics/StringTable.h"
+#include "physics/NoteName.h"
 
 #include <cctype>
 #include <stdexcept>
@@ -17,9 +18,7 @@ const OpenString& openString(std::string_view name)
     throw std::invalid_argument("unknown string '" + std::string(name) + "' (expected G, D, A or E)");
 }
 
-namespace {
-
-int midiFromNoteName(std::string_view noteName)
+int noteNumberFromName(std::string_view noteName)
 {
     const std::string original(noteName);
     if (noteName.empty())
@@ -54,11 +53,9 @@ int midiFromNoteName(std::string_view noteName)
     return (octave + 1) * 12 + pitchClass;
 }
 
-} // namespace
-
 int semitonesAbove(const OpenString& string, std::string_view noteName)
 {
-    const int semitones = midiFromNoteName(noteName) - string.midiNote;
+    const int semitones = noteNumberFromName(noteName) - string.midiNote;
     if (semitones < 0)
         throw std::invalid_argument("note '" + std::string(noteName) + "' is below the open " +
                                     std::string(1, string.name) + " string (" + std::string(string.note) + ")");

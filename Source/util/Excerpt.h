@@ -36,4 +36,16 @@ inline std::string excerpt(std::string_view text, std::size_t limit = kExcerptLi
     return out;
 }
 
+// A name from the file (a JSON key) as a message shows it inside its own quotes or a field path:
+// escaped as excerpt() does, unquoted, cut after `limit` characters with "...".
+inline std::string escapedName(std::string_view text, std::size_t limit = 40)
+{
+    const std::string quoted = excerpt(text, limit);
+    const std::size_t close = quoted.rfind('\'');
+    std::string inner = quoted.substr(1, close - 1);
+    if (close + 1 < quoted.size())
+        inner += "...";
+    return inner;
+}
+
 } // namespace arco
