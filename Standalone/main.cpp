@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <string>
 
 #include "commands/Commands.h"
@@ -35,6 +36,10 @@ int main(int argc, char** argv)
             return e.get_exit_code();
         }
         return app.exit(e);
+    } catch (const std::bad_alloc&) {
+        // what() would say only "std::bad_alloc".
+        std::fprintf(stderr, "arco: error: out of memory (the input asks for more than this machine has)\n");
+        return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "arco: error: %s\n", e.what());
         return 1;

@@ -231,7 +231,8 @@ TEST_CASE("Score: notes, controls, bends, ramps and parameter changes at seconds
     const Timeline t = timelineFromScore(s, 48000.0);
     CHECK(t.endSample == 5 * 48000);
     std::vector<TimedEvent> notes, ccs;
-    for (const TimedEvent& e : t.events) {
+    const std::vector<TimedEvent> all = allEvents(t);  // the ramp's steps generated
+    for (const TimedEvent& e : all) {
         if (e.event.type == EventType::NoteOn || e.event.type == EventType::NoteOff)
             notes.push_back(e);
         if (e.event.type == EventType::ControlChange)
@@ -252,11 +253,13 @@ TEST_CASE("Score: notes, controls, bends, ramps and parameter changes at seconds
     CHECK(ccs.back().event.value == 0.75);
     CHECK(ccs[5].event.value == Approx(0.5));
     // Parameters at time 0 come before anything else at time 0.
-    CHECK(t.events[0].event.type == EventType::Parameter);
-    CHECK(t.events[0].event.number == static_cast<int>(ParameterId::Controller));
-    CHECK(t.events[0].event.value == 2.0);
-    for (std::size_t i = 1; i < t.events.size(); ++i)
-        CHECK(t.events[i - 1].sample <= t.events[i].sample);
+    CHECK(all[0].event.type == EventType::Parameter);
+    CHECK(all[0].event.number == static_cast<int>(ParameterId::Controller));
+    CHECK(all[0].event.value == 2.0);
+    for (std::size_t i = 1; i < all.size(); ++i)
+        CHECK(all[i - 1].sample <= all[i].sample);
+    // The ramp is one entry, however long: its steps are generated as the render reaches them.
+    CHECK(t.ramps.size() == 1);
 }
 
 TEST_CASE("Score: at the same sample, note-offs come before note-ons", "[render][score]")
@@ -294,11 +297,11 @@ TEST_CASE("Score: malformed scores are refused naming the field and the index", 
     CHECK_THAT(scoreRefusal("{" + kHead + R"("notes": [{"sample": 1.5, "duration": 1, "note": 69}]})"),
                Catch::Contains("notes[0].sample must be a whole number"));
     CHECK_THAT(scoreRefusal("{" + kHead + R"("notes": [{"time": 0, "duration": 1, "note": "H4"}]})"),
-               Catch::Contains("notes[0].note is not a playable note"));
+               Catch::Contains("notes[0].note is not a note name such as"));
     CHECK_THAT(scoreRefusal("{" + kHead + R"("notes": [{"time": 0, "duration": 1, "note": "C3"}]})"),
                Catch::Contains("notes[0].note"));
     CHECK_THAT(scoreRefusal("{" + kHead + R"("notes": [{"time": 0, "duration": 1, "note": 128}]})"),
-               Catch::Contains("notes[0].note must be a MIDI note 0-127"));
+               Catch::Contains("notes[0].note must be a violin note, 55-107 (G3-B7), got 128"));
     CHECK_THAT(scoreRefusal("{" + kHead + R"("notes": [{"time": 0, "duration": 1, "note": 69, "velocity": 1.5}]})"),
                Catch::Contains("notes[0].velocity must be in (0, 1]"));
     CHECK_THAT(scoreRefusal("{" + kHead + R"("controls": [{"time": 0, "cc": 300, "value": 0}]})"),
@@ -319,6 +322,74 @@ TEST_CASE("Score: malformed scores are refused naming the field and the index", 
     CHECK_THAT(scoreRefusal("{" + kHead + R"("parameters": {"vibrato_depth": "wide"}})"),
                Catch::Contains("parameters.vibrato_depth must be a number"));
     CHECK_THAT(scoreRefusal("{" + kHead + R"("parameters": {"loudness": 1}})"), Catch::Contains("parameters.loudness names no parameter"));
+}
+
+TEST_CASE("Score: every violin note is taken by name or number, and nothing outside the range", "[render][score]")
+{
+    const auto noteOf = [](const std::string& note) {
+        const Score s = parseScore("{" + kHead + R"("notes": [{"time": 0, "duration": 1, "note": )" + note + "}]}", "s.json");
+        return s.events.at(0).event.number;
+    };
+    // Above G5 (issue 21, item 9): the names went only two octaves above G3.
+    CHECK(noteOf(R"("A5")") == 81);
+    CHECK(noteOf(R"("E6")") == 88);
+    CHECK(noteOf(R"("B7")") == 107);
+    CHECK(noteOf(R"("G3")") == 55);
+    CHECK(noteOf("81") == 81);
+    // Below G3 or above B7 (item 12): silence, or for 24-28 a keyswitch; refused, as docs/score.md says.
+    for (const char* bad : {"0", "28", "54", "108", "127"})
+        CHECK_THAT(scoreRefusal("{" + kHead + R"("notes": [{"time": 0, "duration": 1, "note": )" + bad + "}]}"),
+                   Catch::Contains("notes[0].note must be a violin note, 55-107 (G3-B7), got " + std::string(bad)));
+    for (const char* bad : {"F#3", "C8"})
+        CHECK_THAT(scoreRefusal("{" + kHead + R"("notes": [{"time": 0, "duration": 1, "note": ")" + bad + "\"}]}"),
+                   Catch::Contains("notes[0].note must be a violin note") && Catch::Contains(bad));
+}
+
+TEST_CASE("Score: velocities in (0, 1], and messages in the score's own terms", "[render][score]")
+{
+    // 1e-10 is inside the documented (0, 1] (item 16); 0 is not.
+    const Score quiet = parseScore("{" + kHead + R"("notes": [{"time": 0, "duration": 1, "note": 69, "velocity": 1e-10}]})", "s.json");
+    CHECK(quiet.events.at(0).event.value == 1e-10);
+    CHECK_THAT(scoreRefusal("{" + kHead + R"("notes": [{"time": 0, "duration": 1, "note": 69, "velocity": 0}]})"),
+               Catch::Contains("notes[0].velocity must be in (0, 1], got 0"));
+    // A top-level field is named bare, not ".end".
+    const std::string end = scoreRefusal("{" + kHead + R"("end": -1})");
+    CHECK_THAT(end, Catch::Contains("'s.json': end must be in [0, 3600] seconds, got -1"));
+    CHECK(end.find(".end") == std::string::npos);
+    // A number no double holds is refused naming the file (it was not, item 16).
+    CHECK_THAT(scoreRefusal("{" + kHead + R"("end": 1e309})"), Catch::StartsWith("'s.json': not valid JSON at line 1"));
+    // A duplicate key is refused (item 11), naming the field.
+    CHECK_THAT(scoreRefusal("{" + kHead + R"("notes": [{"time": 0, "time": 1, "duration": 1, "note": 69}]})"),
+               Catch::Contains("'s.json': field 'notes[0].time' is given twice"));
+    CHECK_THAT(scoreRefusal("{" + kHead + R"("version": 1})"), Catch::Contains("field 'version' is given twice"));
+    // A structure is never dumped into a message: only what it is.
+    CHECK_THAT(scoreRefusal("{" + kHead + R"("title": [[[1,2,3]]]})"), Catch::Contains("title must be a string, got an array of 1"));
+    // 60,000 levels deep in 120 KB crashed the parser's error path (item 2).
+    CHECK_THAT(scoreRefusal("{" + kHead + R"("title": )" + std::string(60000, '[') + std::string(60000, ']') + "}"),
+               Catch::Contains("'s.json': not valid JSON at line 1") && Catch::Contains("nested deeper than 4 levels"));
+}
+
+TEST_CASE("Score: nothing may end after the hour, a time and a duration together included", "[render][score]")
+{
+    const auto lengthRefusal = [](const std::string& items, double rate) {
+        try {
+            (void)timelineFromScore(parseScore("{" + kHead + items + "}", "s.json"), rate);
+        } catch (const std::runtime_error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    // Issue 21 item 10: 2 h through time + duration, 8 h through samples at 48 kHz.
+    CHECK_THAT(lengthRefusal(R"("notes": [{"time": 3600, "duration": 3600, "note": 69}])", 48000.0),
+               Catch::Contains("'s.json': notes[0] ends at 7200.0 s at 48000 Hz, after the hour a score may last"));
+    CHECK_THAT(lengthRefusal(R"("notes": [{"sample": 691200000, "duration_samples": 691200000, "note": 69}])", 48000.0),
+               Catch::Contains("notes[0] ends at 28800.0 s"));
+    CHECK_THAT(lengthRefusal(R"("bends": [{"time": 1, "value": 0}, {"time": 3000, "value": 0, "to": 1, "duration": 601}])", 48000.0),
+               Catch::Contains("bends[1] ends at 3601.0 s"));
+    CHECK_THAT(lengthRefusal(R"("end_sample": 691200000)", 48000.0), Catch::Contains("'s.json': end ends at 14400.0 s"));
+    // Up to the hour is fine, and the same samples at 192 kHz are an hour.
+    CHECK(lengthRefusal(R"("notes": [{"time": 3000, "duration": 600, "note": 69}])", 48000.0).empty());
+    CHECK(lengthRefusal(R"("notes": [{"sample": 0, "duration_samples": 691200000, "note": 69}])", 192000.0).empty());
 }
 
 TEST_CASE("Score files: missing, empty, or not a file", "[render][score]")

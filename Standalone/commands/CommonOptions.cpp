@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -12,6 +14,7 @@
 
 #include "instrument/Instrument.h"
 #include "instrument/Preset.h"
+#include "io/ScoreFile.h"
 #include "util/Excerpt.h"
 
 namespace arco::cli {
@@ -25,7 +28,7 @@ const std::map<std::string, int>& noteNames()
         std::map<std::string, int> m;
         const char* sharps[12] = {"C", "C#", "D", "D#", "E", "F", "F#", "G", "G#", "A", "A#", "B"};
         const char* flats[12] = {"C", "Db", "D", "Eb", "E", "F", "Gb", "G", "Ab", "A", "Bb", "B"};
-        for (int midi = 55; midi <= 107; ++midi) {
+        for (int midi = kLowestPlayableNote; midi <= kHighestPlayableNote; ++midi) {
             const std::string octave = std::to_string(midi / 12 - 1);
             m[sharps[midi % 12] + octave] = midi;
             m[flats[midi % 12] + octave] = midi;
@@ -37,6 +40,19 @@ const std::map<std::string, int>& noteNames()
 
 const CLI::Validator kNonEmpty(
     [](std::string& value) { return value.empty() ? std::string("an empty value is not allowed") : std::string(); }, "");
+
+// CLI::Range compares with < and >, which NaN passes: "--tail nan" would be a render of NaN
+// seconds. Every floating-point option refuses what does not read as a finite number ("nan",
+// "inf", "1e999"), whatever range it has besides.
+const CLI::Validator kFinite(
+    [](std::string& value) {
+        char* end = nullptr;
+        const double x = std::strtod(value.c_str(), &end);
+        if (end != value.c_str() && *end == '\0' && !std::isfinite(x))
+            return "must be a finite number, got " + excerpt(value);
+        return std::string();
+    },
+    "");
 
 const CLI::Validator kUnsigned64(
     [](std::string& value) {
@@ -82,10 +98,14 @@ void addInstrumentOptions(CLI::App& command, InstrumentChoice& choice)
         ->group("Instrument");
 }
 
+bool isPresetPath(const std::string& nameOrPath)
+{
+    return nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".json");
+}
+
 Preset resolvePreset(const std::string& nameOrPath)
 {
-    const bool path = nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".json");
-    if (!path)
+    if (!isPresetPath(nameOrPath))
         return findFactoryPreset(nameOrPath);
     if (!std::filesystem::exists(nameOrPath))
         throw std::runtime_error("preset file '" + nameOrPath + "' does not exist");
@@ -135,9 +155,12 @@ void reportWritten(const std::vector<WrittenFile>& files)
 
 void refuseEmptyValues(CLI::App& app)
 {
-    for (CLI::Option* option : app.get_options())
+    for (CLI::Option* option : app.get_options()) {
         if (option->get_type_size_max() > 0)  // flags take no value
             option->check(kNonEmpty);
+        if (option->get_type_name().rfind("FLOAT", 0) == 0)  // "FLOAT", or "FLOAT:..." with a validator's text
+            option->check(kFinite);
+    }
     for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
         refuseEmptyValues(*sub);
 }

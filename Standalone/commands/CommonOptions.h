@@ -38,6 +38,7 @@ void addInstrumentOptions(CLI::App& command, InstrumentChoice& choice);
 // A preset by factory name ("sul-g", "Sul G") or by path (anything with a '/' or ending in .json).
 // Throws std::runtime_error naming the value.
 Preset resolvePreset(const std::string& nameOrPath);
+bool isPresetPath(const std::string& nameOrPath);  // a path, not a factory name
 // Loads the preset (if any), then sets the string and beta. Throws std::runtime_error naming the
 // preset when it is unknown or malformed. Call after prepare(), before the first process().
 void applyInstrumentChoice(Instrument& instrument, const InstrumentChoice& choice);
@@ -63,7 +64,8 @@ void reportWritten(const std::vector<WrittenFile>& files);
 inline constexpr unsigned kMaxThreads = 256;
 
 // Refuses an empty value for every option of `app` and of all its sub-commands: CLI11 reads "" as 0,
-// so `--force ""` would run at 0 N and `--out ""` would quietly mean the default file. Call it once
+// so `--force ""` would run at 0 N and `--out ""` would quietly mean the default file. And refuses
+// NaN and infinities for every floating-point option (CLI::Range lets NaN through). Call it once
 // every command is registered.
 void refuseEmptyValues(CLI::App& app);
 

@@ -46,15 +46,16 @@ int runRender(RenderCommandOptions& o)
         j["peak"] = r.stats.peak;
         j["peak_dbfs"] = r.stats.peak > 0.0 ? nlohmann::json(20.0 * std::log10(r.stats.peak)) : nlohmann::json();
         j["clipped_samples"] = r.clippedSamples;
-        j["control_steps"] = r.stats.steps.size();
+        j["control_steps"] = r.controlSteps;
         j["dropped_step_reports"] = r.stats.droppedStepReports;
+        j["unplayable_notes"] = r.unplayableNotes;
         for (int s = 0; s < kStringCount; ++s) {
             const StringSummary& st = r.summary.strings[static_cast<std::size_t>(s)];
             j["strings"][kStringNames[s]] = {{"bowed_steps", st.bowedSteps},
                                              {"mean_eta", finiteOrNull(st.meanStickFraction)},
                                              {"helmholtz_share", finiteOrNull(st.helmholtzShare)}};
         }
-        j["mean_cpp_db"] = finiteOrNull(r.summary.meanCepstralPeakProminence);
+        j["mean_cpp_np"] = finiteOrNull(r.summary.meanCepstralPeakProminence);
         j["render_seconds"] = r.stats.wallSeconds;
         j["realtime_factor"] = realtime;
         for (const WrittenFile& f : r.written)
@@ -76,11 +77,15 @@ int runRender(RenderCommandOptions& o)
                         100.0 * st.helmholtzShare);
     }
     if (std::isfinite(r.summary.meanCepstralPeakProminence))
-        std::printf("mean CPP %.2f dB\n", r.summary.meanCepstralPeakProminence);
+        std::printf("mean CPP %.2f Np (nepers, docs/cpp.md)\n", r.summary.meanCepstralPeakProminence);
     else
         std::printf("mean CPP -  (the instrument reported no cepstral peak prominence)\n");
     if (r.stats.droppedStepReports)
         std::printf("warning: %u control-step reports were dropped\n", r.stats.droppedStepReports);
+    if (r.unplayableNotes)
+        std::fprintf(stderr, "arco: warning: %u note%s could not be played and %s silent: below the chosen string's open "
+                     "pitch, or above B7 (--string, the preset's string, or keyswitches choose the string)\n",
+                     r.unplayableNotes, r.unplayableNotes == 1 ? "" : "s", r.unplayableNotes == 1 ? "is" : "are");
     reportWritten(r.written);
     return 0;
 }
@@ -112,6 +117,10 @@ void registerRender(CLI::App& app, int& exitCode)
         ->capture_default_str();
     sub->add_option("--tail", j.tailSeconds, "Seconds rendered after the input ends, for the strings to ring")
         ->check(CLI::Range(0.0, 60.0))
+        ->capture_default_str();
+    sub->add_option("--max-length", j.maxSeconds,
+                    "Longest render allowed, in seconds (input plus tail); a longer input is refused before any work")
+        ->check(CLI::Range(1.0, kLargestMaxRenderSeconds))
         ->capture_default_str();
     addInstrumentOptions(*sub, j.instrument);
     sub->add_option("--stems", j.stemsDirectory, "Directory for one WAV per string (G.wav D.wav A.wav E.wav), summing to the mix")

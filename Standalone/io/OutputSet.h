@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "io/AtomicFile.h"
+#include "io/FileIdentity.h"
 
 namespace arco::cli {
 
@@ -26,6 +27,9 @@ public:
     // the same file, e.g. "--out and --png both name 'm.png'". `option` is how the user named the
     // output, for that message. Returns the file to write into; it lives as long as the set.
     AtomicFile& add(const std::string& option, const std::filesystem::path& path);
+    // A file the command reads: an output added after it that names the same file is refused
+    // ("--csv names 'm.csv', which is the --map input"). Add the inputs first.
+    void addInput(const std::string& option, const std::filesystem::path& path);
 
     // Renames every output into place (or copies it to stdout), once every one has been prepared.
     void commitAll();
@@ -36,10 +40,10 @@ public:
 private:
     struct Output {
         std::string option;
-        std::filesystem::path identity;  // what two spellings of one file have in common
         std::unique_ptr<AtomicFile> file;
     };
     std::vector<Output> outputs_;
+    DistinctFiles distinct_;
 };
 
 } // namespace arco::cli

@@ -4,13 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
 
 #include "instrument/Parameters.h"
+#include "instrument/StringVoice.h"
+#include "learning/JsonField.h"
 #include "util/BoundedFile.h"
+#include "util/Excerpt.h"
 #include "physics/StringTable.h"
+#include "physics/NoteName.h"
 #include "render/Timeline.h"
 
 namespace arco::cli {
@@ -20,8 +25,12 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kLongestScoreSeconds = 3600.0;
 constexpr double kRampStepSeconds = 0.01;  // ramps are sent as a value every 10 ms
+constexpr std::uintmax_t kMaxScoreBytes = 64u << 20;
+constexpr int kMaxScoreDepth = 4;  // {"notes": [{"note": ...}]} is three levels deep
+
+// "notes[3]" + "time" -> "notes[3].time"; a top-level field is named bare ("end").
+std::string fieldName(const std::string& where, const std::string& key) { return where.empty() ? key : where + "." + key; }
 
 enum Rank { ParameterRank, ControlRank, BendRank, NoteOffRank, NoteOnRank };
 
@@ -34,11 +43,8 @@ public:
         throw std::runtime_error("'" + name_ + "': " + (field.empty() ? "" : field + " ") + what);
     }
 
-    static std::string shown(const json& v)
-    {
-        std::string s = v.dump();
-        return s.size() > 40 ? s.substr(0, 37) + "..." : s;
-    }
+    // A value as a message quotes it: short, escaped, never the dump of a structure.
+    static std::string shown(const json& v) { return describeJson(v); }
 
     void onlyFields(const json& object, const std::string& where, std::initializer_list<std::string_view> allowed) const
     {
@@ -49,21 +55,22 @@ public:
                 std::string list;
                 for (std::string_view a : allowed)
                     list += (list.empty() ? "" : ", ") + std::string(a);
-                fail(where + "." + item.key(), "is not a field of " + (where.empty() ? std::string("a score") : where) +
+                fail(fieldName(where, escapedName(item.key())), "is not a field of " + (where.empty() ? std::string("a score") : where) +
                                                    " (the fields are " + list + ")");
             }
         }
     }
 
+    // A finite number in [lo, hi], or in (lo, hi] when openBelow.
     double number(const json& object, const std::string& where, const char* key, double lo, double hi,
-                  const std::string& range) const
+                  const std::string& range, bool openBelow = false) const
     {
         const json& v = object.at(key);
         if (!v.is_number())
-            fail(where + "." + key, "must be a number " + range + ", got " + shown(v));
+            fail(fieldName(where, key), "must be a number " + range + ", got " + shown(v));
         const double x = v.get<double>();
-        if (!std::isfinite(x) || x < lo || x > hi)
-            fail(where + "." + key, "must be " + range + ", got " + shown(v));
+        if (!std::isfinite(x) || x < lo || x > hi || (openBelow && !(x > lo)))
+            fail(fieldName(where, key), "must be " + range + ", got " + shown(v));
         return x;
     }
 
@@ -71,10 +78,10 @@ public:
     {
         const json& v = object.at(key);
         if (!v.is_number_integer() || v.get<std::int64_t>() < 0)
-            fail(where + "." + key, "must be a whole number of samples >= 0, got " + shown(v));
+            fail(fieldName(where, key), "must be a whole number of samples >= 0, got " + shown(v));
         const std::int64_t n = v.get<std::int64_t>();
         if (n > static_cast<std::int64_t>(kLongestScoreSeconds * 192000))
-            fail(where + "." + key, "is more than an hour at any rate, got " + shown(v));
+            fail(fieldName(where, key), "is more than an hour at any rate, got " + shown(v));
         return n;
     }
 
@@ -95,35 +102,41 @@ public:
             t.seconds = number(object, where, secondsKey, 0.0, kLongestScoreSeconds,
                                positive ? "in (0, 3600] seconds" : "in [0, 3600] seconds");
             if (positive && !(t.seconds > 0.0))
-                fail(where + "." + secondsKey, "must be more than 0 seconds, got " + shown(object.at(secondsKey)));
+                fail(fieldName(where, secondsKey), "must be more than 0 seconds, got " + shown(object.at(secondsKey)));
         } else {
             t.inSamples = true;
             t.samples = sampleCount(object, where, samplesKey);
             if (positive && t.samples == 0)
-                fail(where + "." + samplesKey, "must be at least 1 sample, got 0");
+                fail(fieldName(where, samplesKey), "must be at least 1 sample, got 0");
         }
         return t;
     }
 
     int note(const json& object, const std::string& where) const
     {
+        const std::string range = "a violin note, " + std::to_string(kLowestPlayableNote) + "-" +
+                                  std::to_string(kHighestPlayableNote) + " (G3-B7)";
         if (!object.contains("note"))
-            fail(where, "needs 'note' (a MIDI number 0-127 or a name such as \"A4\")");
+            fail(where, "needs 'note' (" + range + ", as a MIDI number or a name such as \"A4\")");
         const json& v = object.at("note");
+        int n = -1;
         if (v.is_number_integer()) {
-            const auto n = v.get<std::int64_t>();
-            if (n < 0 || n > 127)
-                fail(where + ".note", "must be a MIDI note 0-127, got " + shown(v));
-            return static_cast<int>(n);
+            // A number outside the violin's range would render as silence (or, 24-28, switch strings).
+            const auto x = v.get<std::int64_t>();
+            if (x < kLowestPlayableNote || x > kHighestPlayableNote)
+                fail(where + ".note", "must be " + range + ", got " + shown(v));
+            return static_cast<int>(x);
         }
-        if (v.is_string()) {
-            try {
-                return midiNoteFromName(v.get<std::string>());
-            } catch (const std::invalid_argument& e) {
-                fail(where + ".note", std::string("is not a playable note: ") + e.what());
-            }
+        if (!v.is_string())
+            fail(where + ".note", "must be " + range + " as a MIDI number or a name such as \"A4\", got " + shown(v));
+        try {
+            n = noteNumberFromName(v.get_ref<const std::string&>());
+        } catch (const std::invalid_argument&) {
+            fail(where + ".note", "is not a note name such as \"A4\", \"C#5\" or \"Bb4\": " + shown(v));
         }
-        fail(where + ".note", "must be a MIDI number 0-127 or a note name such as \"A4\", got " + shown(v));
+        if (n < kLowestPlayableNote || n > kHighestPlayableNote)
+            fail(where + ".note", "must be " + range + ", got " + shown(v));
+        return n;
     }
 
     const json& array(const json& root, const char* key) const
@@ -192,36 +205,34 @@ std::int64_t ScoreTime::at(double sampleRate) const
 
 int midiNoteFromName(std::string_view name)
 {
-    const OpenString& lowest = kOpenStrings.front();
-    return lowest.midiNote + semitonesAbove(lowest, name);
+    const int n = noteNumberFromName(name);
+    if (n < kLowestPlayableNote || n > kHighestPlayableNote)
+        throw std::invalid_argument("note " + excerpt(name) + " is outside the violin's range, G3-B7");
+    return n;
 }
 
 Score parseScore(std::string_view text, const std::string& name)
 {
     const ScoreParser p(name);
-    json root;
-    try {
-        root = json::parse(text.begin(), text.end());
-    } catch (const json::parse_error& e) {
-        p.fail("", std::string("is not valid JSON: ") + e.what());
-    }
+    const json root = parseJsonFile(std::string(text), "'" + name + "'", kMaxScoreDepth);
     p.onlyFields(root, "", {"format", "version", "title", "description", "parameters", "notes", "controls", "bends",
                             "changes", "end", "end_sample"});
-    if (!root.contains("format") || root["format"] != "arco-score")
+    if (!root.contains("format") || root.at("format") != "arco-score")
         p.fail("format", "must be \"arco-score\"" +
-                             (root.contains("format") ? ", got " + ScoreParser::shown(root["format"]) : std::string(" (missing)")));
-    if (!root.contains("version") || !root["version"].is_number_integer() || root["version"].get<std::int64_t>() != 1)
-        p.fail("version", "must be 1" + (root.contains("version") ? ", got " + ScoreParser::shown(root["version"]) : std::string(" (missing)")));
+                             (root.contains("format") ? ", got " + ScoreParser::shown(root.at("format")) : std::string(" (missing)")));
+    if (!root.contains("version") || !root.at("version").is_number_integer() || root.at("version").get<std::int64_t>() != 1)
+        p.fail("version", "must be 1" + (root.contains("version") ? ", got " + ScoreParser::shown(root.at("version")) : std::string(" (missing)")));
 
     Score score;
+    score.source = name;
     for (const char* key : {"title", "description"})
         if (root.contains(key) && !root[key].is_string())
-            p.fail(key, "must be a string, got " + ScoreParser::shown(root[key]));
+            p.fail(key, "must be a string, got " + ScoreParser::shown(root.at(key)));
     if (root.contains("title"))
-        score.title = root["title"].get<std::string>();
+        score.title = root.at("title").get<std::string>();
 
     if (root.contains("parameters")) {
-        const json& params = root["parameters"];
+        const json& params = root.at("parameters");
         if (!params.is_object())
             p.fail("parameters", "must be an object of parameter keys and values, got " + ScoreParser::shown(params));
         for (const auto& item : params.items()) {
@@ -243,11 +254,12 @@ Score parseScore(std::string_view text, const std::string& name)
             const json& n = notes[i];
             p.onlyFields(n, where, {"time", "sample", "duration", "duration_samples", "note", "velocity"});
             ScoreEvent e;
+            e.where = where;
             e.time = *p.time(n, where, "time", "sample", true, false);
             e.duration = p.time(n, where, "duration", "duration_samples", true, true);
             e.event.type = EventType::NoteOn;
             e.event.number = p.note(n, where);
-            e.event.value = n.contains("velocity") ? p.number(n, where, "velocity", 1e-9, 1.0, "in (0, 1]") : 0.8;
+            e.event.value = n.contains("velocity") ? p.number(n, where, "velocity", 0.0, 1.0, "in (0, 1]", true) : 0.8;
             e.rank = NoteOnRank;
             score.events.push_back(e);
         }
@@ -271,6 +283,7 @@ Score parseScore(std::string_view text, const std::string& name)
             const json& c = controls[i];
             p.onlyFields(c, where, {"time", "sample", "cc", "value", "to", "duration", "duration_samples"});
             ScoreEvent e;
+            e.where = where;
             e.time = *p.time(c, where, "time", "sample", true, false);
             if (!c.contains("cc") || !c["cc"].is_number_integer() || c["cc"].get<std::int64_t>() < 0 ||
                 c["cc"].get<std::int64_t>() > 127)
@@ -300,6 +313,7 @@ Score parseScore(std::string_view text, const std::string& name)
             const json& b = bends[i];
             p.onlyFields(b, where, {"time", "sample", "value", "to", "duration", "duration_samples"});
             ScoreEvent e;
+            e.where = where;
             e.time = *p.time(b, where, "time", "sample", true, false);
             if (!b.contains("value"))
                 p.fail(where, "needs 'value' in [-1, 1] (a full bend is the bend_range parameter)");
@@ -322,6 +336,7 @@ Score parseScore(std::string_view text, const std::string& name)
             const json& c = changes[i];
             p.onlyFields(c, where, {"time", "sample", "parameter", "value", "to", "duration", "duration_samples"});
             ScoreEvent e;
+            e.where = where;
             e.time = *p.time(c, where, "time", "sample", true, false);
             if (!c.contains("parameter"))
                 p.fail(where, "needs 'parameter' (a key such as \"vibrato_depth\")");
@@ -345,51 +360,77 @@ Score parseScore(std::string_view text, const std::string& name)
 
 Score readScoreFile(const fs::path& path)
 {
-    const std::string text = readBoundedFile(path, 64u << 20, "score");
+    const std::string text = readBoundedFile(path, kMaxScoreBytes, "score");
     if (text.empty())
         throw std::runtime_error("'" + path.string() + "': the score is empty");
     return parseScore(text, path.string());
 }
 
-Timeline timelineFromScore(const Score& score, double sampleRate)
+namespace {
+
+// Each time and duration is bounded alone; together (a time near the hour plus a long duration, or
+// samples at a low rate) they may end past the hour.
+void checkScoreLength(const Score& score, double sampleRate)
 {
-    struct Ranked {
-        TimedEvent timed;
-        int rank;
+    const auto longest = static_cast<std::int64_t>(kLongestScoreSeconds * sampleRate);
+    const auto refuse = [&](const std::string& where, std::int64_t end) {
+        char at[64];
+        std::snprintf(at, sizeof at, "%.1f s", static_cast<double>(end) / sampleRate);
+        throw std::runtime_error("'" + score.source + "': " + (where.empty() ? "end" : where) + " ends at " + at +
+                                 " at " + ScoreParser::fmt(sampleRate) + " Hz, after the hour a score may last");
     };
-    std::vector<Ranked> all;
-    std::int64_t last = 0;
-    const auto rampStep = std::max<std::int64_t>(1, std::llround(kRampStepSeconds * sampleRate));
     for (const ScoreEvent& e : score.events) {
         const std::int64_t start = e.time.at(sampleRate);
-        all.push_back({{start, e.event}, e.rank});
+        const std::int64_t end = start + (e.duration ? e.duration->at(sampleRate) : 0);
+        if (end > longest)
+            refuse(e.where, end);
+    }
+    if (score.end && score.end->at(sampleRate) > longest)
+        refuse("", score.end->at(sampleRate));
+}
+
+} // namespace
+
+Timeline timelineFromScore(const Score& score, double sampleRate)
+{
+    checkScoreLength(score, sampleRate);
+    Timeline t;
+    std::int64_t last = 0;
+    const auto rampStep = std::max<std::int64_t>(1, std::llround(kRampStepSeconds * sampleRate));
+    t.events.reserve(score.events.size() * 2);
+    for (std::size_t i = 0; i < score.events.size(); ++i) {
+        const ScoreEvent& e = score.events[i];
+        const auto origin = static_cast<std::uint32_t>(i);
+        const auto rank = static_cast<std::uint32_t>(e.rank);
+        const std::int64_t start = e.time.at(sampleRate);
+        t.events.push_back({start, e.event, rank, origin});
         last = std::max(last, start);
         if (e.event.type == EventType::NoteOn) {
             const std::int64_t stop = start + e.duration->at(sampleRate);
             InstrumentEvent off;
             off.type = EventType::NoteOff;
             off.number = e.event.number;
-            all.push_back({{stop, off}, NoteOffRank});
+            t.events.push_back({stop, off, NoteOffRank, origin});
             last = std::max(last, stop);
         } else if (e.rampTo) {
-            // A straight line from value to rampTo, sent every 10 ms, ending exactly on rampTo.
-            const std::int64_t length = e.duration->at(sampleRate);
-            for (std::int64_t k = rampStep; k < length + rampStep; k += rampStep) {
-                const std::int64_t at = std::min(k, length);
-                InstrumentEvent step = e.event;
-                step.value = e.event.value + (*e.rampTo - e.event.value) * static_cast<double>(at) / static_cast<double>(length);
-                all.push_back({{start + at, step}, e.rank});
-            }
-            last = std::max(last, start + length);
+            // A straight line from value to rampTo, sent every 10 ms, ending exactly on rampTo:
+            // generated as the render reaches it (RampSteps.h).
+            TimelineRamp r;
+            r.start = start;
+            r.length = e.duration->at(sampleRate);
+            r.step = rampStep;
+            r.event = e.event;
+            r.to = *e.rampTo;
+            r.rank = rank;
+            r.origin = origin;
+            t.ramps.push_back(r);
+            last = std::max(last, start + r.length);
         }
     }
-    std::stable_sort(all.begin(), all.end(), [](const Ranked& a, const Ranked& b) {
-        return a.timed.sample != b.timed.sample ? a.timed.sample < b.timed.sample : a.rank < b.rank;
+    std::stable_sort(t.events.begin(), t.events.end(), [](const TimedEvent& a, const TimedEvent& b) {
+        return a.sample != b.sample ? a.sample < b.sample : a.rank < b.rank;
     });
-    Timeline t;
-    t.events.reserve(all.size());
-    for (const Ranked& r : all)
-        t.events.push_back(r.timed);
+    std::stable_sort(t.ramps.begin(), t.ramps.end(), [](const TimelineRamp& a, const TimelineRamp& b) { return a.start < b.start; });
     t.endSample = std::max(last, score.end ? score.end->at(sampleRate) : 0);
     return t;
 }

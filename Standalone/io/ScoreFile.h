@@ -17,6 +17,13 @@ namespace arco::cli {
 
 struct Timeline;
 
+// The notes a score may hold: the violin's lowest (G3) to the highest any string plays (B7, 31
+// semitones above the open E). A note outside them would be silence.
+inline constexpr int kLowestPlayableNote = 55;
+inline constexpr int kHighestPlayableNote = 107;
+// How long a score may last, at any rate: its last event, note-off or ramp end, by then.
+inline constexpr double kLongestScoreSeconds = 3600.0;
+
 // A point in time: seconds, or host samples (which only mean something at the render's rate).
 struct ScoreTime {
     bool inSamples = false;
@@ -31,11 +38,13 @@ struct ScoreEvent {
     std::optional<double> rampTo;       // controls, bends and changes: ramp linearly to this value
     InstrumentEvent event;
     int rank = 0;  // order among events at the same sample: parameters, controls, bends, note-offs, note-ons
+    std::string where;  // the item it came from ("notes[3]"), for messages
 };
 
 struct Score {
+    std::string source;  // the file, as messages name it
     std::string title;
-    std::vector<ScoreEvent> events;  // ramps already expanded into steps
+    std::vector<ScoreEvent> events;  // a ramp is one event (timelineFromScore generates its steps lazily)
     std::optional<ScoreTime> end;    // the score's declared end, if later than its last event
 };
 
@@ -43,10 +52,12 @@ struct Score {
 Score parseScore(std::string_view text, const std::string& name);
 Score readScoreFile(const std::filesystem::path& path);
 
-// The score's events at host sample times (note-offs added), sorted by sample then rank.
+// The score's events at host sample times (note-offs added), sorted by sample then rank. Throws
+// std::runtime_error naming the item when something would end after kLongestScoreSeconds at this
+// rate (a time plus a duration can: each alone is bounded by the parser).
 Timeline timelineFromScore(const Score& score, double sampleRate);
 
-// "A4" -> 69, "C#5" -> 73, "Bb3" -> 58 (anything from G3, the violin's lowest note). Throws
+// "A4" -> 69, "C#5" -> 73, "Bb3" -> 58 (G3 to B7, the violin's range). Throws
 // std::invalid_argument naming the value.
 int midiNoteFromName(std::string_view name);
 

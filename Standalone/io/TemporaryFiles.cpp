@@ -16,7 +16,8 @@ namespace {
 // So the paths live in fixed buffers, and each slot's state is a lock-free atomic that the handler
 // reads: Free -> Filling (only the registering thread touches the buffer) -> Active (the handler may
 // unlink it) -> Free.
-enum SlotState : int { Free, Filling, Active };
+// A created directory is ActiveDirectory: removed (if empty) after every file is gone.
+enum SlotState : int { Free, Filling, Active, ActiveDirectory };
 
 struct Slot {
     std::atomic<int> state{Free};
@@ -34,6 +35,9 @@ extern "C" void removeTemporariesAndDie(int signal)
     for (Slot& slot : gSlots)
         if (slot.state.load(std::memory_order_acquire) == Active)
             (void)::unlink(slot.path);
+    for (Slot& slot : gSlots)
+        if (slot.state.load(std::memory_order_acquire) == ActiveDirectory)
+            (void)::rmdir(slot.path);  // only an empty one: what someone else put there stays
     // Die of the same signal, so the parent sees "killed by SIGTERM" and not an ordinary exit.
     struct sigaction fallback {};
     fallback.sa_handler = SIG_DFL;
@@ -59,7 +63,7 @@ void removeTemporariesOnSignals()
     }
 }
 
-TemporaryRegistration::TemporaryRegistration(const std::filesystem::path& path) noexcept
+TemporaryRegistration::TemporaryRegistration(const std::filesystem::path& path, Kind kind) noexcept
 {
     const std::string& text = path.native();
     if (text.size() >= PATH_MAX)
@@ -69,7 +73,7 @@ TemporaryRegistration::TemporaryRegistration(const std::filesystem::path& path) 
         if (gSlots[static_cast<std::size_t>(k)].state.compare_exchange_strong(expected, Filling, std::memory_order_acquire)) {
             Slot& slot = gSlots[static_cast<std::size_t>(k)];
             std::memcpy(slot.path, text.c_str(), text.size() + 1);
-            slot.state.store(Active, std::memory_order_release);
+            slot.state.store(kind == Kind::Directory ? ActiveDirectory : Active, std::memory_order_release);
             slot_ = k;
             return;
         }

@@ -1,6 +1,6 @@
 #pragma once
 // Temporary output files that an interrupt must not leave behind. An AtomicFile registers its
-// temporary here; a SIGINT, SIGTERM, SIGHUP or SIGPIPE then removes every registered temporary before the
+// temporary here (and a command the directory it created for its outputs); a SIGINT, SIGTERM, SIGHUP or SIGPIPE then removes every registered temporary before the
 // process dies of that signal, as it would have without the handler (same exit status to the shell).
 
 #include <filesystem>
@@ -18,8 +18,10 @@ void removeTemporariesOnSignals();
 class TemporaryRegistration {
 public:
     static constexpr int kMaxRegisteredTemporaries = 64;
+    // A directory the command created is removed after the files, and only if it is empty.
+    enum class Kind { File, Directory };
 
-    explicit TemporaryRegistration(const std::filesystem::path& path) noexcept;
+    explicit TemporaryRegistration(const std::filesystem::path& path, Kind kind = Kind::File) noexcept;
     ~TemporaryRegistration() { release(); }
     TemporaryRegistration(const TemporaryRegistration&) = delete;
     TemporaryRegistration& operator=(const TemporaryRegistration&) = delete;

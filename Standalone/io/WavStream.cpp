@@ -28,13 +28,35 @@ std::string_view sampleFormatName(SampleFormat format)
     return "";
 }
 
-WavStream::WavStream(std::filesystem::path destination, int sampleRate, SampleFormat format)
-    : file_(std::move(destination)), format_(format)
+namespace {
+
+int bytesPerSample(SampleFormat format) { return format == SampleFormat::Pcm16 ? 2 : format == SampleFormat::Pcm24 ? 3 : 4; }
+
+} // namespace
+
+bool needsRf64(std::uint64_t frames, int bytes)
+{
+    return frames > kLargestPlainWavDataBytes / static_cast<std::uint64_t>(bytes);
+}
+
+int wavContainerFor(std::uint64_t frames, int bytes)
+{
+    return needsRf64(frames, bytes) ? SF_FORMAT_RF64 : SF_FORMAT_WAV;
+}
+
+void configureSndfile(SNDFILE* handle)
+{
+    sf_command(handle, SFC_SET_CLIPPING, nullptr, SF_TRUE);
+    sf_command(handle, SFC_SET_ADD_PEAK_CHUNK, nullptr, SF_FALSE);
+}
+
+WavStream::WavStream(std::filesystem::path destination, int sampleRate, SampleFormat format, std::uint64_t expectedFrames)
+    : file_(std::move(destination)), format_(format), rf64_(needsRf64(expectedFrames, bytesPerSample(format)))
 {
     SF_INFO info{};
     info.samplerate = sampleRate;
     info.channels = 1;
-    info.format = SF_FORMAT_WAV | (format == SampleFormat::Pcm16   ? SF_FORMAT_PCM_16
+    info.format = (rf64_ ? SF_FORMAT_RF64 : SF_FORMAT_WAV) | (format == SampleFormat::Pcm16   ? SF_FORMAT_PCM_16
                                    : format == SampleFormat::Pcm24 ? SF_FORMAT_PCM_24
                                                                    : SF_FORMAT_FLOAT);
     if (!sf_format_check(&info))
@@ -44,7 +66,7 @@ WavStream::WavStream(std::filesystem::path destination, int sampleRate, SampleFo
     if (!handle_)
         throw std::runtime_error("cannot write '" + file_.destination().string() + "': " + sf_strerror(nullptr));
     // Without clipping, libsndfile converts an out-of-range float to PCM by integer overflow.
-    sf_command(handle_, SFC_SET_CLIPPING, nullptr, SF_TRUE);
+    configureSndfile(handle_);
 }
 
 WavStream::~WavStream()
@@ -57,6 +79,10 @@ void WavStream::write(const float* samples, std::size_t count)
 {
     if (!handle_)
         throw std::logic_error("WavStream::write after close");
+    // More than was announced: a plain WAV must not pass 4 GiB, where its sizes would wrap.
+    if (!rf64_ && needsRf64(frames_ + count, bytesPerSample(format_)))
+        throw std::runtime_error("cannot write '" + file_.destination().string() +
+                                 "': the WAV would pass 4 GiB, where its sizes wrap (the render was longer than announced)");
     if (format_ != SampleFormat::Float32)
         for (std::size_t i = 0; i < count; ++i)
             if (std::abs(samples[i]) > 1.0f)

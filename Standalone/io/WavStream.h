@@ -5,6 +5,7 @@
 // 32-bit float keeps everything.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -22,11 +23,24 @@ enum class SampleFormat { Pcm16, Pcm24, Float32 };
 SampleFormat sampleFormatFromName(std::string_view name);
 std::string_view sampleFormatName(SampleFormat format);  // "16-bit PCM", "24-bit PCM", "32-bit float"
 
+// A RIFF WAV's sizes are 32-bit: past 4 GiB of data they wrap (libsndfile writes them wrapped and
+// reports success). A file that may reach that is written as RF64 (EBU Tech 3306), the WAV that
+// carries 64-bit sizes; everything smaller stays a plain WAV, which every program reads.
+inline constexpr std::uint64_t kLargestPlainWavDataBytes = 0xFFFFFFFFull - (1u << 16);  // room for the header
+// True when `frames` mono samples of `bytesPerSample` need RF64.
+bool needsRf64(std::uint64_t frames, int bytesPerSample);
+// The libsndfile major format for such a file: SF_FORMAT_WAV or SF_FORMAT_RF64.
+int wavContainerFor(std::uint64_t frames, int bytesPerSample);
+// libsndfile settings every WAV of ours gets: clipping instead of integer wrap-around for PCM, and
+// no PEAK chunk, which carries the time of writing and would make two identical renders differ.
+void configureSndfile(sf_private_tag* handle);
+
 class WavStream {
 public:
-    // Checks that `destination` can be written and opens its temporary file. Throws
-    // std::runtime_error naming the path.
-    WavStream(std::filesystem::path destination, int sampleRate, SampleFormat format);
+    // Checks that `destination` can be written and opens its temporary file. `expectedFrames` is
+    // how long the file will be, when known: a file that would pass 4 GiB is written as RF64.
+    // Throws std::runtime_error naming the path.
+    WavStream(std::filesystem::path destination, int sampleRate, SampleFormat format, std::uint64_t expectedFrames = 0);
     ~WavStream();
     WavStream(const WavStream&) = delete;
     WavStream& operator=(const WavStream&) = delete;
@@ -41,6 +55,7 @@ public:
     void commit();
 
     const std::filesystem::path& destination() const { return file_.destination(); }
+    bool rf64() const { return rf64_; }
     std::size_t frames() const { return frames_; }
     std::size_t clippedSamples() const { return clipped_; }
     SampleFormat format() const { return format_; }
@@ -49,6 +64,7 @@ private:
     AtomicFile file_;
     SampleFormat format_;
     sf_private_tag* handle_ = nullptr;
+    bool rf64_ = false;
     std::size_t frames_ = 0;
     std::size_t clipped_ = 0;
 };

@@ -1,6 +1,7 @@
 #include "io/WavWriter.h"
 
 #include "io/AtomicFile.h"
+#include "io/WavStream.h"
 
 #include <sndfile.h>
 
@@ -105,7 +106,7 @@ WavWriteResult writeWav(const AtomicFile& file, std::span<const double> samples,
     SF_INFO info{};
     info.samplerate = result.fileSampleRate;
     info.channels = 1;
-    info.format = SF_FORMAT_WAV | pcmSubformat(path, options.bitDepth);
+    info.format = wavContainerFor(samples.size(), options.bitDepth / 8) | pcmSubformat(path, options.bitDepth);
     if (!sf_format_check(&info)) {
         rejectArgument(path, "libsndfile rejects a mono " + std::to_string(options.bitDepth) + "-bit WAV at " +
                                  std::to_string(result.fileSampleRate) + " Hz");
@@ -115,7 +116,7 @@ WavWriteResult writeWav(const AtomicFile& file, std::span<const double> samples,
     if (!handle) failWrite(path, sf_strerror(nullptr));
     // Without clipping libsndfile converts an out-of-range double by integer overflow, turning a
     // slight overshoot into a full-scale click of the opposite sign.
-    sf_command(handle.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
+    configureSndfile(handle.get());
 
     // The gain is applied chunk by chunk so a long render is not duplicated in memory.
     constexpr std::size_t chunkSize = 8192;

@@ -13,9 +13,10 @@ AtomicFile& StagedFiles::stage(const fs::path& destination)
     return *files_.back();
 }
 
-WavStream& StagedFiles::stageWav(const fs::path& destination, int sampleRate, SampleFormat format)
+WavStream& StagedFiles::stageWav(const fs::path& destination, int sampleRate, SampleFormat format,
+                                  std::uint64_t expectedFrames)
 {
-    wavs_.push_back(std::make_unique<WavStream>(destination, sampleRate, format));
+    wavs_.push_back(std::make_unique<WavStream>(destination, sampleRate, format, expectedFrames));
     return *wavs_.back();
 }
 
@@ -49,6 +50,7 @@ CreatedDirectory::CreatedDirectory(const fs::path& directory) : directory_(direc
     if (!fs::create_directory(directory, ec) || ec)
         throw std::runtime_error("cannot create stems directory '" + directory.string() + "': " + ec.message());
     created_ = true;
+    registration_ = std::make_unique<TemporaryRegistration>(directory, TemporaryRegistration::Kind::Directory);
 }
 
 CreatedDirectory::~CreatedDirectory()

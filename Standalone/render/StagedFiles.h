@@ -21,8 +21,9 @@ public:
     // A destination whose content the caller writes at the returned AtomicFile's tempPath().
     // Throws std::runtime_error naming the path if it cannot be written.
     AtomicFile& stage(const std::filesystem::path& destination);
-    // A WAV written block by block.
-    WavStream& stageWav(const std::filesystem::path& destination, int sampleRate, SampleFormat format);
+    // A WAV written block by block, `expectedFrames` long (RF64 past 4 GiB, WavStream.h).
+    WavStream& stageWav(const std::filesystem::path& destination, int sampleRate, SampleFormat format,
+                        std::uint64_t expectedFrames = 0);
 
     // Closes every WAV, then renames everything into place.
     void commitAll();
@@ -40,10 +41,16 @@ public:
     ~CreatedDirectory();
     CreatedDirectory(const CreatedDirectory&) = delete;
     CreatedDirectory& operator=(const CreatedDirectory&) = delete;
-    void keep() { keep_ = true; }
+    void keep()
+    {
+        keep_ = true;
+        if (registration_)
+            registration_->release();
+    }
 
 private:
     std::filesystem::path directory_;
+    std::unique_ptr<TemporaryRegistration> registration_;  // a signal removes it too
     bool created_ = false;
     bool keep_ = false;
 };
