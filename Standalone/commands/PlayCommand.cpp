@@ -22,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "commands/CommonOptions.h"
@@ -30,6 +31,7 @@
 #include "instrument/Preset.h"
 #include "io/MidiFile.h"
 #include "io/ScoreFile.h"
+#include "render/RenderJob.h"
 #include "render/Timeline.h"
 #include "util/SpscQueue.h"
 
@@ -45,6 +47,38 @@ struct RawMidi {
     std::uint8_t status = 0, data1 = 0, data2 = 0;
 };
 using MidiQueue = SpscQueue<RawMidi, 1024>;
+
+// The audio libraries report on stderr themselves while RtAudio probes them: on a machine without a
+// sound card that is a dozen lines of "ALSA lib confmisc.c:855:(parse_card) cannot find card '0'"
+// and "RtApiPulse::DeviceInfo pa_context_connect() failed", before arco's own one-line error. Their
+// output goes to /dev/null while a device is looked for and opened (one thread: nothing of arco's
+// own is printed meanwhile); what went wrong reaches the user through the exception.
+class QuietStderr {
+public:
+    QuietStderr()
+    {
+        std::fflush(stderr);
+        saved_ = ::dup(STDERR_FILENO);
+        const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+        if (saved_ >= 0 && null >= 0)
+            ::dup2(null, STDERR_FILENO);
+        if (null >= 0)
+            ::close(null);
+    }
+    ~QuietStderr()
+    {
+        std::fflush(stderr);
+        if (saved_ >= 0) {
+            ::dup2(saved_, STDERR_FILENO);
+            ::close(saved_);
+        }
+    }
+    QuietStderr(const QuietStderr&) = delete;
+    QuietStderr& operator=(const QuietStderr&) = delete;
+
+private:
+    int saved_ = -1;
+};
 
 std::atomic<bool> gInterrupted{false};
 extern "C" void onInterrupt(int) { gInterrupted.store(true); }
@@ -70,8 +104,8 @@ struct PlayOptions {
 // the atomics only.
 struct LiveState {
     Instrument* instrument = nullptr;
-    const Timeline* timeline = nullptr;
-    std::size_t cursor = 0;
+    TimelineCursor* timeline = nullptr;
+    std::vector<InstrumentEvent> timelineEvents;  // capacity kMaxEventsPerChunk + queue size
     std::int64_t position = 0;       // host samples played
     std::int64_t stopAt = -1;        // the callback asks RtAudio to drain and stop here (-1: never)
     unsigned channels = 2;
@@ -102,17 +136,14 @@ int audioCallback(void* output, void*, unsigned int nFrames, double, RtAudioStre
             if (eventFromMidi(m.status, m.data1, m.data2, 0, e))
                 s.events.push_back(e);
         if (s.timeline) {
-            const auto& timed = s.timeline->events;
-            const std::int64_t end = s.position + count;
-            while (s.cursor < timed.size() && timed[s.cursor].sample < end && s.events.size() < s.events.capacity()) {
-                e = timed[s.cursor].event;
-                const std::int64_t at = timed[s.cursor].sample - s.position;
-                if (at < 0)
-                    s.lateEvents.fetch_add(1, std::memory_order_relaxed);
-                e.offset = static_cast<int>(std::max<std::int64_t>(0, at));
-                s.events.push_back(e);
-                ++s.cursor;
-            }
+            // The timeline's events, score ramps generated on the way (no allocation: the cursor's
+            // heap and the event list were sized before the stream started). What does not fit
+            // comes in the next chunk, late.
+            const std::size_t room = s.events.capacity() - s.events.size();
+            s.timelineEvents.clear();
+            s.timeline->eventsInBlock(s.position, static_cast<int>(count), s.timelineEvents, room);
+            s.events.insert(s.events.end(), s.timelineEvents.begin(), s.timelineEvents.end());
+            s.lateEvents.store(s.timeline->late(), std::memory_order_relaxed);
         }
         s.instrument->process(s.mono.data(), static_cast<int>(count), s.events);
         for (unsigned i = 0; i < count; ++i) {
@@ -193,8 +224,9 @@ unsigned chooseDevice(RtAudio& audio, const std::string& wanted)
 {
     const unsigned count = audio.getDeviceCount();
     if (count == 0)
-        throw std::runtime_error("no audio output device (API " + RtAudio::getApiDisplayName(audio.getCurrentApi()) +
-                                 "); see 'arco play --list-devices'");
+        throw std::runtime_error("no audio output device: " + RtAudio::getApiDisplayName(audio.getCurrentApi()) +
+                                 " finds no sound card (render to a file with 'arco render' instead; 'arco play --list-devices' "
+                                 "lists what there is)");
     if (wanted.empty()) {
         const unsigned d = audio.getDefaultOutputDevice();
         if (d < count)
@@ -253,12 +285,14 @@ std::string meterLine(const StringMeter& m, int string)
 
 int runPlay(const PlayOptions& o, bool midiIn)
 {
+    std::optional<QuietStderr> quiet(std::in_place);
     RtAudio audio(apiFromName(o.api));
     audio.showWarnings(false);
     if (o.listDevices) {
         listDevices(audio);
         return 0;
     }
+    quiet.reset();
     const int sources = (o.note >= 0) + !o.score.empty() + !o.midi.empty() + midiIn;
     if (sources == 0)
         throw std::invalid_argument("nothing to play: give --note, --score, --midi or --midi-in");
@@ -268,13 +302,19 @@ int runPlay(const PlayOptions& o, bool midiIn)
     // Inputs are read before any device is opened, so a bad file costs no audio setup.
     std::optional<MidiFile> midiFile;
     std::optional<Score> score;
-    if (!o.midi.empty())
+    if (!o.midi.empty()) {
         midiFile = readMidiFile(o.midi);
+        // Bounded before its times become samples (a 37-byte file can claim 2^63 of them).
+        if (!(midiFile->lengthSeconds() <= kLargestMaxRenderSeconds))
+            throw std::invalid_argument("'" + o.midi + "' would play for " + formatDuration(midiFile->lengthSeconds()) +
+                                        ", longer than the " + formatDuration(kLargestMaxRenderSeconds) + " arco plays a file");
+    }
     if (!o.score.empty())
         score = readScoreFile(o.score);
     if (!o.instrument.preset.empty())
         (void)resolvePreset(o.instrument.preset);
 
+    quiet.emplace();
     const unsigned device = chooseDevice(audio, o.device);
     const RtAudio::DeviceInfo info = audio.getDeviceInfo(device);
     RtAudio::StreamParameters params;
@@ -291,6 +331,7 @@ int runPlay(const PlayOptions& o, bool midiIn)
         throw std::runtime_error("cannot open audio device " + std::to_string(device) + " ('" + info.name + "') at " +
                                  std::to_string(o.sampleRate) + " Hz: " + e.what());
     }
+    quiet.reset();
     const double rate = audio.getStreamSampleRate();
     if (rate < 44100 || rate > 192000)
         throw std::runtime_error("the device runs at " + std::to_string(rate) + " Hz; the instrument needs 44100-192000 Hz");
@@ -310,12 +351,14 @@ int runPlay(const PlayOptions& o, bool midiIn)
     } else if (score) {
         timeline = timelineFromScore(*score, rate);
     }
+    TimelineCursor cursor(timeline);
     state->instrument = &instrument;
-    state->timeline = &timeline;
+    state->timeline = &cursor;
     state->mono.assign(kMaxFrames, 0.0f);
     auto midiQueue = std::make_unique<MidiQueue>();
     state->midi = midiQueue.get();
     state->events.reserve(kMaxEventsPerChunk + 1024);
+    state->timelineEvents.reserve(kMaxEventsPerChunk + 1024);
     const bool timed = o.note >= 0 || midiFile || score;
     if (timed && !midiIn)
         state->stopAt = timeline.endSample + std::llround(o.tailSeconds * rate);
@@ -324,6 +367,7 @@ int runPlay(const PlayOptions& o, bool midiIn)
     std::string midiPortName;
     if (midiIn) {
         try {
+            const QuietStderr quietMidi;
             midiInput = std::make_unique<RtMidiIn>(RtMidi::UNSPECIFIED, "arco");
             const unsigned port = chooseMidiPort(*midiInput, o.midiInPort);
             midiPortName = midiInput->getPortName(port);
@@ -372,7 +416,7 @@ int runPlay(const PlayOptions& o, bool midiIn)
             for (int s = 0; s < kStringCount; ++s)
                 text += "\x1b[2K" + meterLine(meters.strings[static_cast<std::size_t>(s)], s) + "\n";
             char tail[160];
-            std::snprintf(tail, sizeof tail, "\x1b[2KCPP %5.1f dB  peak %.3f  %.1f s  underruns %llu\n",
+            std::snprintf(tail, sizeof tail, "\x1b[2KCPP %5.2f Np  peak %.3f  %.1f s  underruns %llu\n",
                           meters.cepstralPeakProminence, meters.peak, elapsed,
                           static_cast<unsigned long long>(state->underruns.load()));
             text += tail;
@@ -390,7 +434,7 @@ int runPlay(const PlayOptions& o, bool midiIn)
                 text += part;
             }
             char tail[64];
-            std::snprintf(tail, sizeof tail, " CPP %.1f dB\n", meters.cepstralPeakProminence);
+            std::snprintf(tail, sizeof tail, " CPP %.2f Np\n", meters.cepstralPeakProminence);
             std::fputs((text + tail).c_str(), stderr);
         }
     }

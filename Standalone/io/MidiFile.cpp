@@ -195,20 +195,29 @@ TrackParse parseTrack(const Reader& r, const Chunk& chunk, int track)
 
 } // namespace
 
-double MidiFile::secondsAt(std::uint64_t tick) const
+double TempoWalk::secondsAt(std::uint64_t tick)
 {
     // Each tempo segment adds (ticks in it) * (microseconds per quarter) / ticksPerQuarter.
-    double seconds = 0.0;
-    std::uint64_t segmentTick = 0;
-    std::uint32_t uspq = 500000;
-    for (const MidiTempo& t : tempi) {
-        if (t.tick >= tick)
-            break;
-        seconds += static_cast<double>(t.tick - segmentTick) * uspq / (1e6 * ticksPerQuarter);
-        segmentTick = t.tick;
-        uspq = t.microsecondsPerQuarter;
+    // The same arithmetic as ever, in the same order: a sample time must not move by a rounding.
+    const double ticksPerSecondScale = 1e6 * file_.ticksPerQuarter;
+    while (next_ < file_.tempi.size() && file_.tempi[next_].tick < tick) {
+        const MidiTempo& t = file_.tempi[next_++];
+        segmentSeconds_ += static_cast<double>(t.tick - segmentTick_) * uspq_ / ticksPerSecondScale;
+        segmentTick_ = t.tick;
+        uspq_ = t.microsecondsPerQuarter;
     }
-    return seconds + static_cast<double>(tick - segmentTick) * uspq / (1e6 * ticksPerQuarter);
+    return segmentSeconds_ + static_cast<double>(tick - segmentTick_) * uspq_ / ticksPerSecondScale;
+}
+
+double MidiFile::secondsAt(std::uint64_t tick) const
+{
+    return TempoWalk(*this).secondsAt(tick);
+}
+
+double MidiFile::lengthSeconds() const
+{
+    const std::uint64_t last = messages.empty() ? endTick : std::max(endTick, messages.back().tick);
+    return secondsAt(last);
 }
 
 MidiFile parseMidi(std::span<const std::uint8_t> bytes, const std::string& name)

@@ -41,8 +41,29 @@ struct MidiFile {
     std::vector<MidiTempo> tempi;       // sorted by tick; the first is at tick 0 (120 bpm if the file sets none)
     std::uint64_t endTick = 0;          // the latest End of Track of any track
 
-    // Seconds from the start of the file to `tick`, through the tempo map.
+    // Seconds from the start of the file to `tick`, through the tempo map (for many ticks in order,
+    // TempoWalk).
     double secondsAt(std::uint64_t tick) const;
+    // Where the file ends: its last End of Track (or a later message), in seconds. A 37-byte file can
+    // claim 16 days; callers bound it before turning it into samples.
+    double lengthSeconds() const;
+};
+
+// Seconds at ticks visited in increasing order, in one walk of the tempo map: the timeline of a file
+// with 200,000 tempo changes and 200,000 messages is then linear, where asking secondsAt() for each
+// message (a walk from the start every time) is quadratic.
+class TempoWalk {
+public:
+    explicit TempoWalk(const MidiFile& file) : file_(file) {}
+    // `tick` may not be less than the tick of the previous call.
+    double secondsAt(std::uint64_t tick);
+
+private:
+    const MidiFile& file_;
+    std::size_t next_ = 0;           // the first tempo change not yet passed
+    std::uint64_t segmentTick_ = 0;  // where the current tempo began
+    double segmentSeconds_ = 0.0;
+    std::uint32_t uspq_ = 500000;
 };
 
 inline constexpr std::uintmax_t kMaximumMidiFileBytes = 64u << 20;

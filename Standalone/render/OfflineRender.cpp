@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 
 namespace arco::cli {
 
@@ -34,7 +33,7 @@ RenderStats renderTimeline(Instrument& instrument, const Timeline& timeline, con
     }
     std::vector<InstrumentEvent> events;
     events.reserve(1024);
-    std::size_t cursor = 0;
+    TimelineCursor cursor(timeline);
     StepReport report;
     std::uint32_t droppedBefore = 0;
     {
@@ -45,7 +44,7 @@ RenderStats renderTimeline(Instrument& instrument, const Timeline& timeline, con
 
     for (std::int64_t done = 0; done < total;) {
         const int count = static_cast<int>(std::min<std::int64_t>(block, total - done));
-        eventsInBlock(timeline, cursor, done, count, events);
+        cursor.eventsInBlock(done, count, events);
         instrument.process(mix.data(), count, events, stems);
         for (int i = 0; i < count; ++i) {
             const float x = mix[static_cast<std::size_t>(i)];
@@ -59,8 +58,10 @@ RenderStats renderTimeline(Instrument& instrument, const Timeline& timeline, con
             constStems[s] = stemPointers[s];
         sink.block(mix.data(), settings.stems ? std::span<const float* const>(constStems) : std::span<const float* const>(),
                    count);
-        while (instrument.stepReports().pop(report))
-            stats.steps.push_back(report);
+        while (instrument.stepReports().pop(report)) {
+            sink.step(report);
+            ++stats.stepReports;
+        }
         done += count;
         if (progress)
             progress(done, total);
@@ -83,35 +84,6 @@ void MemorySink::block(const float* samples, std::span<const float* const> stemB
 bool bowedStep(const StepReport& step)
 {
     return step.bowSpeed > 0.0 && step.frogForce > 0.0;
-}
-
-RenderSummary summarise(const std::vector<StepReport>& steps)
-{
-    RenderSummary summary;
-    std::array<double, kStringCount> eta{}, helmholtz{};
-    double cpp = 0.0;
-    std::size_t cppCount = 0;
-    for (const StepReport& r : steps) {
-        if (r.string < 0 || r.string >= kStringCount || !bowedStep(r))
-            continue;
-        StringSummary& s = summary.strings[static_cast<std::size_t>(r.string)];
-        ++s.bowedSteps;
-        eta[static_cast<std::size_t>(r.string)] += r.stickFraction;
-        helmholtz[static_cast<std::size_t>(r.string)] += r.regime == Regime::Helmholtz ? 1.0 : 0.0;
-        // A prominence of exactly 0 dB is the instrument saying it has not measured one (no frame yet).
-        if (std::isfinite(r.cepstralPeakProminence) && r.cepstralPeakProminence != 0.0) {
-            cpp += r.cepstralPeakProminence;
-            ++cppCount;
-        }
-    }
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    for (std::size_t k = 0; k < summary.strings.size(); ++k) {
-        StringSummary& s = summary.strings[k];
-        s.meanStickFraction = s.bowedSteps ? eta[k] / static_cast<double>(s.bowedSteps) : nan;
-        s.helmholtzShare = s.bowedSteps ? helmholtz[k] / static_cast<double>(s.bowedSteps) : nan;
-    }
-    summary.meanCepstralPeakProminence = cppCount ? cpp / static_cast<double>(cppCount) : nan;
-    return summary;
 }
 
 } // namespace arco::cli

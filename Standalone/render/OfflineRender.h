@@ -1,8 +1,8 @@
 #pragma once
 // Renders a timeline through the instrument, block by block, exactly as a host would: events are
 // handed to process() at their sample offsets inside each block, so the output does not depend on
-// the block size. What comes out goes to a sink (files, memory); every control step's report is
-// collected.
+// the block size. What comes out goes to a sink (files, memory), and so does every control step's
+// report, as it arrives: nothing of a render is kept by the renderer, whatever its length.
 
 #include <array>
 #include <cstdint>
@@ -25,6 +25,9 @@ public:
     virtual ~RenderSink() = default;
     // `stems` is empty unless RenderSettings::stems; otherwise four pointers (G, D, A, E).
     virtual void block(const float* mix, std::span<const float* const> stems, int count) = 0;
+    // Each control step's report, in the order the instrument gave them (StepStream.h keeps what a
+    // render needs of them in bounded memory).
+    virtual void step(const StepReport&) {}
 };
 
 struct RenderStats {
@@ -33,7 +36,7 @@ struct RenderStats {
     double peak = 0.0;
     std::uint64_t nonFiniteSamples = 0;
     std::uint32_t droppedStepReports = 0;
-    std::vector<StepReport> steps;  // in the order the instrument reported them
+    std::uint64_t stepReports = 0;  // handed to the sink
     double wallSeconds = 0.0;
 };
 
@@ -53,7 +56,7 @@ public:
     std::array<std::vector<float>, kStringCount> stems;
 };
 
-// Summary of a render: per string mean eta and Helmholtz share over the steps the bow was on it.
+// Summary of a render (StepStream.h sums it): per string mean eta and Helmholtz share over the steps the bow was on it.
 struct StringSummary {
     std::size_t bowedSteps = 0;
     double meanStickFraction = 0.0;  // NaN when never bowed
@@ -63,8 +66,6 @@ struct RenderSummary {
     std::array<StringSummary, kStringCount> strings;
     double meanCepstralPeakProminence = 0.0;  // over bowed steps that carry one (not 0); NaN when none
 };
-RenderSummary summarise(const std::vector<StepReport>& steps);
-
 // A step counts as bowed when its command moves the bow with some force.
 bool bowedStep(const StepReport& step);
 

@@ -9,11 +9,15 @@
 #include <system_error>
 
 #include "instrument/Preset.h"
+#include "instrument/StringAssignment.h"
+#include "instrument/StringVoice.h"
 #include "io/CsvWriter.h"
+#include "io/FileIdentity.h"
 #include "io/MidiFile.h"
 #include "io/ScoreFile.h"
 #include "plot/PhraseFigure.h"
 #include "render/StagedFiles.h"
+#include "render/StepStream.h"
 #include "report/Progress.h"
 
 namespace arco::cli {
@@ -24,26 +28,13 @@ namespace {
 
 constexpr const char* kStemNames[] = {"G", "D", "A", "E"};
 
-// Two outputs naming the same file would overwrite each other.
-void requireDistinct(const std::vector<fs::path>& paths)
-{
-    std::vector<fs::path> seen;
-    for (const fs::path& p : paths) {
-        std::error_code ec;
-        const fs::path normal = fs::weakly_canonical(p, ec);
-        for (const fs::path& q : seen)
-            if (q == (ec ? p : normal))
-                throw std::invalid_argument("'" + p.string() + "' is named as two different outputs");
-        seen.push_back(ec ? p : normal);
-    }
-}
-
 class FileSink : public RenderSink {
 public:
-    FileSink(WavStream& mix, std::array<WavStream*, kStringCount> stems, WaveformEnvelope* envelope)
-        : mix_(mix), stems_(stems), envelope_(envelope)
+    FileSink(WavStream& mix, std::array<WavStream*, kStringCount> stems, WaveformEnvelope* envelope, StepStream& steps)
+        : mix_(mix), stems_(stems), envelope_(envelope), steps_(steps)
     {
     }
+    void step(const StepReport& report) override { steps_.add(report); }
     void block(const float* mix, std::span<const float* const> stems, int count) override
     {
         mix_.write(mix, static_cast<std::size_t>(count));
@@ -58,6 +49,7 @@ private:
     WavStream& mix_;
     std::array<WavStream*, kStringCount> stems_;
     WaveformEnvelope* envelope_;
+    StepStream& steps_;
 };
 
 std::string seconds(double s)
@@ -67,19 +59,74 @@ std::string seconds(double s)
     return b;
 }
 
-void writeMeters(const AtomicFile& file, const std::vector<StepReport>& steps)
+// The note-ons of `timeline` no string can play: the instrument (Instrument.cpp) gives each note to
+// a string by assignString(), under the string choice of the moment (the preset or --string, score
+// parameter changes, CC 16 and the keyswitches C1-E1), and a string plays up to 31 semitones above
+// its open pitch. Those notes are silence; the command says so instead of dropping them quietly.
+std::uint32_t unplayableNotes(const Timeline& timeline, const Instrument& instrument)
 {
-    CsvWriter csv(file, {"time_s", "string", "note", "eta", "regime", "frog_force_N", "bow_speed_m_per_s",
-                         "stroke_position", "direction", "slip_frequency_Hz", "cpp_dB"});
-    for (const StepReport& r : steps)
-        csv.textRow({formatCsvNumber(r.time), kStemNames[r.string & 3], std::to_string(r.note), formatCsvNumber(r.stickFraction),
-                     std::string(regimeId(r.regime)), formatCsvNumber(r.frogForce), formatCsvNumber(r.bowSpeed),
-                     formatCsvNumber(r.strokePosition), r.direction > 0 ? "down" : "up", formatCsvNumber(r.slipFrequency),
-                     formatCsvNumber(r.cepstralPeakProminence)});
-    csv.close();
+    constexpr int kKeyswitchFirst = 24, kCcStringSelect = 16;
+    auto choice = static_cast<int>(instrument.parameter(ParameterId::StringSelect));
+    std::uint32_t count = 0;
+    for (const TimedEvent& t : timeline.events) {
+        const InstrumentEvent& e = t.event;
+        if (e.type == EventType::Parameter && e.number == static_cast<int>(ParameterId::StringSelect))
+            choice = static_cast<int>(e.value);
+        else if (e.type == EventType::ControlChange && e.number == kCcStringSelect)
+            choice = static_cast<int>(std::round(e.value * 4.0));
+        else if (e.type == EventType::NoteOn && e.number >= kKeyswitchFirst && e.number < kKeyswitchFirst + 5)
+            choice = e.number - kKeyswitchFirst;
+        else if (e.type == EventType::NoteOn) {
+            const int string = assignString(e.number, static_cast<StringChoice>(choice));
+            if (string < 0 || e.number > kOpenStrings[static_cast<std::size_t>(string)].midiNote + StringVoice::kMaxSemitones)
+                ++count;
+        }
+    }
+    return count;
+}
+
+std::string bytesText(double bytes)
+{
+    char b[32];
+    if (bytes >= 1e9)
+        std::snprintf(b, sizeof b, "%.1f GB", bytes / 1e9);
+    else
+        std::snprintf(b, sizeof b, "%.0f MB", bytes / 1e6);
+    return b;
 }
 
 } // namespace
+
+std::string formatDuration(double s)
+{
+    char b[64];
+    if (!std::isfinite(s))
+        return "forever";
+    if (s >= 86400.0)
+        std::snprintf(b, sizeof b, "%.0f days %.0f h", std::floor(s / 86400.0), std::floor(std::fmod(s, 86400.0) / 3600.0));
+    else if (s >= 3600.0)
+        std::snprintf(b, sizeof b, "%.0f h %02.0f min", std::floor(s / 3600.0), std::floor(std::fmod(s, 3600.0) / 60.0));
+    else if (s >= 60.0)
+        std::snprintf(b, sizeof b, "%.0f min %02.0f s", std::floor(s / 60.0), std::floor(std::fmod(s, 60.0)));
+    else
+        std::snprintf(b, sizeof b, "%.2f s", s);
+    return b;
+}
+
+void requireRenderLength(const RenderJob& job, double inputSeconds)
+{
+    const double total = inputSeconds + job.tailSeconds;
+    if (std::isfinite(total) && total <= job.maxSeconds)
+        return;
+    const int bytesPerSample = job.bitDepth == "16" ? 2 : job.bitDepth == "24" ? 3 : 4;
+    const int files = 1 + (job.stemsDirectory.empty() ? 0 : kStringCount);
+    const double bytes = total * job.sampleRate * bytesPerSample * files;
+    throw std::invalid_argument("'" + (job.midi.empty() ? job.score : job.midi) + "' would render for " + formatDuration(total) +
+                                " (" + bytesText(bytes) + " of WAV" + (files > 1 ? "s" : "") + " at " +
+                                std::to_string(job.sampleRate) + " Hz), longer than the " + formatDuration(job.maxSeconds) +
+                                " a render may last: --max-length SECONDS raises the bound (up to " +
+                                formatDuration(kLargestMaxRenderSeconds) + ")");
+}
 
 RenderOutcome runRenderJob(const RenderJob& job)
 {
@@ -92,23 +139,40 @@ RenderOutcome runRenderJob(const RenderJob& job)
     const double rate = job.sampleRate;
     Timeline timeline;
     std::string title = fs::path(job.midi.empty() ? job.score : job.midi).filename().string();
+    if (!(job.tailSeconds >= 0.0 && job.tailSeconds <= 60.0))
+        throw std::invalid_argument("--tail must be in [0, 60] seconds, got " + std::to_string(job.tailSeconds));
+    if (!(job.maxSeconds > 0.0 && job.maxSeconds <= kLargestMaxRenderSeconds))
+        throw std::invalid_argument("the longest render (--max-length) must be in (0, " + formatDuration(kLargestMaxRenderSeconds) + "]");
     if (!job.midi.empty()) {
-        timeline = timelineFromMidi(readMidiFile(job.midi), rate);
+        const MidiFile file = readMidiFile(job.midi);
+        // Bounded before a sample time is computed: 2^63 samples would overflow (llround).
+        requireRenderLength(job, file.lengthSeconds());
+        timeline = timelineFromMidi(file, rate);
     } else {
         const Score score = readScoreFile(job.score);
         timeline = timelineFromScore(score, rate);
+        requireRenderLength(job, static_cast<double>(timeline.endSample) / rate);
         if (!score.title.empty())
             title = score.title;
     }
     if (!job.instrument.preset.empty())
         (void)resolvePreset(job.instrument.preset);  // refused now rather than after the instrument loads
 
-    std::vector<fs::path> outputs{job.out};
+    // No output may name an input or another output (FileIdentity.h): a factory preset's file is an
+    // input too.
+    DistinctFiles distinct;
+    distinct.input(job.midi.empty() ? "--score" : "--midi", job.midi.empty() ? job.score : job.midi);
+    if (isPresetPath(job.instrument.preset))
+        distinct.input("--preset", job.instrument.preset);
+    else if (!job.instrument.preset.empty())
+        for (const fs::path& factory : factoryPresetFiles())
+            distinct.input("factory preset", factory);
+    std::vector<std::pair<std::string, fs::path>> outputs{{"-o", job.out}};
     if (!job.meters.empty())
-        outputs.push_back(job.meters);
+        outputs.emplace_back("--meters", job.meters);
     if (!job.png.empty())
-        outputs.push_back(job.png);
-    for (const fs::path& p : outputs) {
+        outputs.emplace_back("--png", job.png);
+    for (const auto& [option, p] : outputs) {
         // '-' means standard output to AtomicFile, but render prints its summary there.
         if (isStandardOutput(p))
             throw std::invalid_argument("render cannot write '-' (standard output carries its summary): name a file");
@@ -118,35 +182,45 @@ RenderOutcome runRenderJob(const RenderJob& job)
     if (!stemsPath.empty() && !stemsPath.has_filename())
         stemsPath = stemsPath.parent_path();  // "stems/" -> "stems"
     if (!job.stemsDirectory.empty()) {
-        // The stems' directory may be missing (it is then created), but its parent may not.
+        // The stems' directory may be missing (it is then created), but its parent may not. A
+        // symbolic link is refused, as for every output (AtomicFile.h): following it would write
+        // where the command line does not say.
         std::error_code ec;
-        const bool exists = fs::exists(stemsPath, ec);
-        if (exists && !fs::is_directory(stemsPath, ec))
+        const fs::file_status link = fs::symlink_status(stemsPath, ec);
+        if (fs::is_symlink(link))
+            throw std::runtime_error("cannot write stems to '" + job.stemsDirectory +
+                                     "': it is a symbolic link (name the directory it points to)");
+        const bool exists = fs::exists(link);
+        if (exists && !fs::is_directory(link))
             throw std::runtime_error("cannot write stems to '" + job.stemsDirectory + "': it is not a directory");
         for (const char* name : kStemNames) {
-            outputs.push_back(stemsPath / (std::string(name) + ".wav"));
+            outputs.emplace_back("--stems", stemsPath / (std::string(name) + ".wav"));
             if (exists)
-                checkWritable(outputs.back());
+                checkWritable(outputs.back().second);
         }
         if (!exists)
             checkWritable(stemsPath);  // as a file name: its parent must exist and be writable
     }
-    requireDistinct(outputs);
+    for (const auto& [option, p] : outputs)
+        distinct.output(option, p);
 
     Instrument instrument;
     instrument.prepare(rate, job.blockSize);
     applyInstrumentChoice(instrument, job.instrument);
+    const std::uint32_t unplayable = unplayableNotes(timeline, instrument);  // the choice before any event
 
     // Declared before the staged files, so a failure removes the temporaries, then the directory.
     std::unique_ptr<CreatedDirectory> stemsDirectory;
     if (!job.stemsDirectory.empty())
         stemsDirectory = std::make_unique<CreatedDirectory>(stemsPath);
+    const std::int64_t total = renderLength(timeline, rate, job.tailSeconds);
+    const auto frames = static_cast<std::uint64_t>(total);
     StagedFiles staged;
-    WavStream& mix = staged.stageWav(job.out, job.sampleRate, format);
+    WavStream& mix = staged.stageWav(job.out, job.sampleRate, format, frames);
     std::array<WavStream*, kStringCount> stems{};
     if (!job.stemsDirectory.empty())
         for (int s = 0; s < kStringCount; ++s)
-            stems[s] = &staged.stageWav(stemsPath / (std::string(kStemNames[s]) + ".wav"), job.sampleRate, format);
+            stems[s] = &staged.stageWav(stemsPath / (std::string(kStemNames[s]) + ".wav"), job.sampleRate, format, frames);
     AtomicFile* meters = job.meters.empty() ? nullptr : &staged.stage(job.meters);
     AtomicFile* png = job.png.empty() ? nullptr : &staged.stage(job.png);
 
@@ -154,52 +228,58 @@ RenderOutcome runRenderJob(const RenderJob& job)
     settings.blockSize = job.blockSize;
     settings.tailSeconds = job.tailSeconds;
     settings.stems = !job.stemsDirectory.empty();
-    const std::int64_t total = renderLength(timeline, rate, job.tailSeconds);
     std::unique_ptr<WaveformEnvelope> envelope;
     if (png)
         envelope = std::make_unique<WaveformEnvelope>(total, kPhraseFigureColumns);
-    FileSink sink(mix, stems, envelope.get());
+    std::unique_ptr<CsvWriter> metersCsv;
+    if (meters)
+        metersCsv = std::make_unique<CsvWriter>(*meters, meterColumns());
+    StepStream steps(metersCsv.get(), png != nullptr);
+    FileSink sink(mix, stems, envelope.get(), steps);
 
     Progress progress("render " + fs::path(job.out).filename().string(), static_cast<std::size_t>(total), job.progress);
     std::int64_t reported = 0;
     RenderOutcome outcome;
+    outcome.unplayableNotes = unplayable;
     outcome.stats = renderTimeline(instrument, timeline, settings, sink, [&](std::int64_t done, std::int64_t) {
         progress.advance(static_cast<std::size_t>(done - reported));
         reported = done;
     });
     progress.finish();
+
     if (outcome.stats.nonFiniteSamples > 0)
         throw std::runtime_error("the instrument produced " + std::to_string(outcome.stats.nonFiniteSamples) +
                                  " non-finite samples; nothing was written (please report this with the input)");
-    outcome.summary = summarise(outcome.stats.steps);
+    outcome.summary = steps.summary();
+    outcome.controlSteps = steps.count();
     outcome.inputSeconds = static_cast<double>(timeline.endSample) / rate;
     const double duration = static_cast<double>(total) / rate;
 
-    if (meters)
-        writeMeters(*meters, outcome.stats.steps);
+    if (metersCsv)
+        metersCsv->close();
     if (png) {
         PhraseFigureInput figure;
         figure.title = title;
         figure.subtitle = seconds(duration) + " at " + std::to_string(job.sampleRate) + " Hz, peak " +
-                          formatFixed(outcome.stats.peak, 3) + ", " + std::to_string(outcome.stats.steps.size()) +
+                          formatFixed(outcome.stats.peak, 3) + ", " + std::to_string(steps.count()) +
                           " control steps";
         figure.seconds = duration;
         figure.waveform = envelope.get();
-        figure.steps = &outcome.stats.steps;
+        figure.steps = &steps.figureSteps();
         writePng(renderPhrase(figure), *png);
     }
     staged.commitAll();
     if (stemsDirectory)
         stemsDirectory->keep();
 
-    const std::string detail = std::string(sampleFormatName(format)) + ", " + std::to_string(job.sampleRate) + " Hz, " + seconds(duration);
+    const std::string detail = std::string(sampleFormatName(format)) + (mix.rf64() ? " RF64" : "") + ", " + std::to_string(job.sampleRate) + " Hz, " + seconds(duration);
     outcome.clippedSamples = mix.clippedSamples();
     outcome.written.push_back({job.out, detail});
     for (int s = 0; s < kStringCount; ++s)
         if (stems[s])
             outcome.written.push_back({stems[s]->destination().string(), std::string(kStemNames[s]) + " string, " + detail});
     if (meters)
-        outcome.written.push_back({job.meters, std::to_string(outcome.stats.steps.size()) + " control steps"});
+        outcome.written.push_back({job.meters, std::to_string(steps.count()) + " control steps"});
     if (png)
         outcome.written.push_back({job.png, "figure"});
     return outcome;
