@@ -400,3 +400,20 @@ TEST_CASE("Score files: missing, empty, or not a file", "[render][score]")
     std::ofstream(dir.path / "empty.json").close();
     CHECK_THROWS_WITH(readScoreFile(dir.path / "empty.json"), Catch::Contains("empty"));
 }
+
+TEST_CASE("MIDI timeline: one walk of a dense tempo map gives every message the time secondsAt gives it", "[render][midi]")
+{
+    MidiFile f;
+    f.ticksPerQuarter = 96;
+    for (int k = 0; k < 3000; ++k) {
+        f.tempi.push_back({static_cast<std::uint64_t>(k) * 7, static_cast<std::uint32_t>(300000 + 997 * (k % 400))});
+        f.messages.push_back({static_cast<std::uint64_t>(k) * 7 + static_cast<std::uint64_t>(k % 9), 0, 0xB0, 1,
+                              static_cast<std::uint8_t>(k % 128)});
+    }
+    f.endTick = f.messages.back().tick + 100;
+    const Timeline t = timelineFromMidi(f, 44100.0);
+    REQUIRE(t.events.size() == f.messages.size());
+    for (std::size_t i = 0; i < f.messages.size(); i += 37)
+        CHECK(t.events[i].sample == std::llround(f.secondsAt(f.messages[i].tick) * 44100.0));
+    CHECK(t.endSample == std::llround(f.secondsAt(f.endTick) * 44100.0));
+}

@@ -392,7 +392,9 @@ int runBench(const BenchOptions& o)
             j["render"] = {{"render_realtime_factor", render.renderRealtimeFactor},
                            {"instrument_realtime_factor", render.instrumentRealtimeFactor},
                            {"audio_seconds", render.audioSeconds},
-                           {"render_wall_seconds", render.renderWallSeconds}};
+                           {"render_wall_seconds", render.renderWallSeconds},
+                           {"midi_tempo_map_events", render.tempoMapEvents},
+                           {"midi_tempo_map_seconds", render.tempoMapSeconds}};
         if (o.board)
             j["board"] = {{"seeds", o.boardSeeds}, {"wall_seconds", boardSeconds}, {"target_seconds", 900.0}};
         j["instrument"] = {{"realtime_factor", instrument.realtimeFactor},
@@ -449,6 +451,9 @@ int runBench(const BenchOptions& o)
     if (!o.skipRender)
         std::printf("render_realtime_factor %.1f (demo phrase, %.1f s, with its WAV written; the instrument alone: %.1fx)\n",
                     render.renderRealtimeFactor, render.audioSeconds, render.instrumentRealtimeFactor);
+    if (!o.skipRender)
+        std::printf("MIDI timeline of %d tempo changes and as many CCs: %.3f s (linear in the tempo map)\n",
+                    render.tempoMapEvents, render.tempoMapSeconds);
     if (!o.skipMaps)
         std::printf("maps (33 x 33, 140 settling periods, %u threads): %.0f cells/s; all four maps in %.2f s (target <= 5 s)\n",
                     maps.threads, maps.cellsPerSecond, maps.fourMapsSeconds);

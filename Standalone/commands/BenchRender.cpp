@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include "io/MidiFile.h"
 #include "io/ScoreFile.h"
 #include "render/OfflineRender.h"
 #include "render/RenderJob.h"
@@ -66,6 +67,20 @@ RenderBench benchRender(int repeats)
         best = std::max(best, static_cast<double>(stats.samples) / stats.sampleRate / stats.wallSeconds);
     }
     b.instrumentRealtimeFactor = best;
+
+    MidiFile dense;
+    dense.ticksPerQuarter = 480;
+    b.tempoMapEvents = 200000;
+    for (int k = 0; k < b.tempoMapEvents; ++k) {
+        const auto tick = static_cast<std::uint64_t>(k) * 10;
+        dense.tempi.push_back({tick, static_cast<std::uint32_t>(400000 + k % 200000)});
+        dense.messages.push_back({tick + 5, 0, 0xB0, 1, static_cast<std::uint8_t>(k % 128)});
+    }
+    dense.endTick = dense.messages.back().tick;
+    const auto start = std::chrono::steady_clock::now();
+    const Timeline denseTimeline = timelineFromMidi(dense, job.sampleRate);
+    b.tempoMapSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    (void)denseTimeline;
     return b;
 }
 
