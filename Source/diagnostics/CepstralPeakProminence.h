@@ -2,7 +2,8 @@
 // Cepstral peak prominence, the paper's eq. (cpp): the height of the tallest peak of the real
 // cepstrum in a quefrency band above the least-squares line fitted to the cepstrum over that band.
 // One implementation serves the instrument's live meter (CppMeter) and offline reports
-// (cepstralPeakProminence). docs/cpp.md gives the reasoning behind each choice below.
+// (cepstralPeakProminence). docs/cepstral-peak-prominence.md gives the reasoning behind each
+// choice below.
 //
 // Per frame of L samples (L = round(frameSeconds * fs)):
 //   x[n] / max|x|        the frame scaled to a peak of 1, so the float FFT never underflows and
