@@ -1,5 +1,5 @@
 #pragma once
-// The playability-map file format (text, one cell per line; see docs/map-format.md):
+// The playability-map file format (text, one cell per line; see docs/maps.md, "File format"):
 //
 //   # arco playability map
 //   format_version,2
