@@ -119,14 +119,14 @@ void registerEpisode(CLI::App& app, int& exitCode)
     sub->add_option("--start", o->start, "band, cold, hot or dist (band start with a mid-stroke bow-speed override)")
         ->capture_default_str();
     sub->add_option("--map", o->map, "Map for the lookup (default: Resources/maps/<S>-seconds.csv, the shipped map)");
-    sub->add_option("--csv", o->csv, "Per-step record");
-    sub->add_option("--png", o->png, "Plot: stick fraction and regime, commands, slip frequency per step");
+    sub->add_option("--csv", o->csv, "CSV, one row per control step");
+    sub->add_option("--png", o->png, "Plot: stick fraction and regime, commands, slip frequency per control step");
     sub->add_flag("--json", o->json,
                   "Print {steps, helmholtz_percent, mean_stick_fraction, completed, final_s, non_finite_decisions}");
-    sub->add_option("--step-ms", o->stepMs, "Control interval Delta t, ms")->capture_default_str();
+    sub->add_option("--step-ms", o->stepMs, "Control step Delta t, ms")->capture_default_str();
     sub->add_option("--rate-scale", o->rateScale, "Multiplies both rate limits (0.05 N, 0.012 m/s)")->capture_default_str();
     sub->add_option("--alpha-tip", o->alphaTip, "Transmission factor at the tip")->capture_default_str();
-    sub->add_option("--max-steps", o->maxSteps, "Step limit of an episode")->capture_default_str();
+    sub->add_option("--max-steps", o->maxSteps, "Most control steps in an episode")->capture_default_str();
     sub->callback([o, &exitCode] { exitCode = runEpisodeCommand(*o); });
 }
 

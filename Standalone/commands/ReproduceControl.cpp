@@ -146,10 +146,10 @@ void registerReproduceControl(CLI::App& reproduce_, int& exitCode)
     baselines->add_flag("--bound", b->bound,
                         "Also search every rate-limited command path on the band and disturbance starts (minutes)");
     baselines->add_option("--nearest", b->nearest,
-                          "The lookup's nearest-cell rule: steps (rate-limit units, the teacher's) or grid (grid cells)")
+                          "The lookup's nearest-cell rule: steps (counted in rate-limit increments, the teacher's) or grid (grid cells)")
         ->check(CLI::IsMember({"steps", "grid"}))
         ->capture_default_str();
-    baselines->add_option("--bound-depth", b->boundDepth, "Steps the path search looks ahead")->capture_default_str();
+    baselines->add_option("--bound-depth", b->boundDepth, "Control steps the path search looks ahead")->capture_default_str();
     baselines->callback([b, &exitCode] { exitCode = runBaselines(*b); });
 
     auto l = std::make_shared<ControlOptions>();

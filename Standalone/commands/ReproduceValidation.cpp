@@ -71,7 +71,7 @@ void registerReproduceValidation(CLI::App& reproduce_, int& exitCode)
     validation->add_flag("--json", v->json, "Print rows as a JSON array of {id, quantity, unit, paper, measured, note}");
     addThreadsOption(validation, v->threads);
     validation->add_flag("--quiet", v->quiet, "No progress on stderr");
-    validation->add_option("--onset", v->onset, "How the bow starts: step or ramp")->capture_default_str();
+    validation->add_option("--onset", v->onset, "How the bow starts: step (full force and speed at once) or ramp")->capture_default_str();
     validation->add_option("--ramp-ms", v->rampMs, "Ramp length with --onset ramp, ms")->capture_default_str();
     validation->add_option("--phase-rule", v->phaseRule, "Root selection: branch or tolerance")->capture_default_str();
     validation->add_option("--ref-settle", v->protocol.referenceSettleSeconds, "Reference point: settling, s")

@@ -212,7 +212,7 @@ void registerSimulate(CLI::App& app, int& exitCode)
         ->capture_default_str();
     sub->add_option("--phase-rule", o->phaseRule, "Root selection: branch or tolerance (see docs/protocol.md)")
         ->capture_default_str();
-    sub->add_option("--onset", o->onset, "How the bow starts: step or ramp")->capture_default_str();
+    sub->add_option("--onset", o->onset, "How the bow starts: step (full force and speed at once) or ramp")->capture_default_str();
     sub->add_option("--ramp-ms", o->rampMs, "Bow-speed ramp length with --onset ramp, ms")->capture_default_str();
     sub->add_option("--friction-scale", o->frictionScale, "Scales a1 and a2 of the friction curve (rosin)")
         ->capture_default_str();

@@ -160,7 +160,7 @@ void registerTrain(CLI::App& app, int& exitCode)
     sub->add_option("--out", o->out, "Model file (default <S>-<arch>.json)");
     sub->add_option("--map", o->map, "Teacher map (default: the shipped seconds map of the string)");
     sub->add_option("--cache", o->cache, "Dataset cache directory (default $ARCO_CACHE or ~/.cache/arco)");
-    sub->add_option("--trajectories", o->trajectories, "Trajectories of 30 steps in the dataset")->capture_default_str();
+    sub->add_option("--trajectories", o->trajectories, "Trajectories of 30 control steps in the data set")->capture_default_str();
     addSeedOption(sub, "--data-seed", o->dataSeed, "Dataset seed");
     sub->add_option("--max-epochs", o->maxEpochs, "Epoch limit")->capture_default_str();
     sub->add_option("--patience", o->patience, "Early-stopping patience, epochs")->capture_default_str();
