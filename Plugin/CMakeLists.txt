@@ -1,6 +1,6 @@
 # The Arco plugin: a thin JUCE wrapper around arco::Instrument (Source/instrument). VST3, LV2 and
 # Standalone on Linux; VST3, AU and Standalone on macOS (the AU path is not built on this project's
-# Linux machines: it is kept correct by construction, see README).
+# Linux machines: it is kept correct by construction, see docs/plugin.md).
 find_package(JUCE CONFIG REQUIRED)  # Debian 12: 7.0.5 (its version file accepts only exact requests)
 
 # JUCE's own sources are not written for -Wpedantic; the plugin's files keep the rest of the

@@ -46,8 +46,9 @@ TEST_CASE("Helmholtz motion at the reference point", "[physics]")
 
 TEST_CASE("the README's headline figures at the reference point, as arco reproduce validation measures them", "[physics]")
 {
-    // README "What reproduces": A, 1.5 N, 0.30 m/s, beta = 0.1, 2 s settled, 0.5 s window. Each
-    // figure to the digits the README prints (half a unit of the last digit either side).
+    // README "What Arco is" and docs/results.md "Validation": A, 1.5 N, 0.30 m/s, beta = 0.1, 2 s
+    // settled, 0.5 s window. Each figure to the digits they print (half a unit of the last digit
+    // either side).
     const ResultTable rows = runValidation();
     auto measured = [&](const std::string& id) {
         for (const ResultRow& row : rows)

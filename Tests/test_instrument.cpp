@@ -96,7 +96,8 @@ TEST_CASE("the reference point sounds at the engine's flattened pitch at 44.1 an
         const double engine = meanSlipFrequency(reports, 1.0, 1.9);
         INFO("rate " << rate << ": audio " << audio << " Hz, engine's slip frequency " << engine << " Hz");
         CHECK(std::fabs(cents(audio, engine)) < 3.0);
-        // The engine's own figure at this point (README, `arco reproduce validation`): 432.43 Hz.
+        // The engine's own figure at this point (README, docs/results.md, `arco reproduce
+        // validation`): 432.43 Hz.
         CHECK(std::fabs(cents(audio, 432.43)) < 3.0);
         CHECK(helmholtzShare(reports, 0.2, 1.9) > 0.9);
     }
