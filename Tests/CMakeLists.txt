@@ -32,3 +32,9 @@ add_test(NAME cli.render_play COMMAND ${CMAKE_COMMAND} -E env ARCO=$<TARGET_FILE
 # The engine's numbers in exact hex, for comparing two builds (scripts/compare-builds.sh).
 add_executable(arco_fingerprint tools/fingerprint.cpp)
 target_link_libraries(arco_fingerprint PRIVATE arco_physics)
+
+# The documents' relative links resolve inside the repository, and every docs/ file the code names
+# exists (Tests/docs/check_links.py). Needs no build.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME docs.links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py
+         ${PROJECT_SOURCE_DIR})
