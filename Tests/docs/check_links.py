@@ -6,7 +6,8 @@ Checks, from the repository root given as the first argument (default: two folde
      relative: the file exists inside the repository, and a #fragment names a heading of it; and
      no path in a code span (`../x`) climbs out of the repository, as a link that cannot resolve
      on another machine;
-  2. each docs/... path named in the sources, scripts and build files (comments, --help texts)
+  2. the README links every document in docs/;
+  3. each docs/... path named in the sources, scripts and build files (comments, --help texts)
      exists.
 Links to other sites (http:, https:, mailto:) are not followed. Prints one line per broken link
 and exits 1 if there is any.
@@ -103,6 +104,17 @@ def check_links(root, problems):
     return count
 
 
+def check_readme_lists_every_document(root, problems):
+    readme = os.path.join(root, "README.md")
+    linked = set()
+    for _, line in markdown_lines(readme):
+        for target in LINK.findall(CODE_SPAN.sub("", line)):
+            linked.add(os.path.normpath(target.partition("#")[0]))
+    for name in sorted(os.listdir(os.path.join(root, "docs"))):
+        if name.endswith(".md") and os.path.join("docs", name) not in linked:
+            problems.append(f"README.md does not link docs/{name}")
+
+
 def check_named_documents(root, problems):
     count = 0
     for top in SOURCE_DIRS:
@@ -128,6 +140,7 @@ def main():
     root = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", ".."))
     problems = []
     links = check_links(root, problems)
+    check_readme_lists_every_document(root, problems)
     named = check_named_documents(root, problems)
     for p in problems:
         print(p)
