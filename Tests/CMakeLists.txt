@@ -29,6 +29,10 @@ add_test(NAME cli.render_play COMMAND ${CMAKE_COMMAND} -E env ARCO=$<TARGET_FILE
          ARCO_CTL_NULL=$<TARGET_FILE:asound_module_ctl_arco_null> ARCO_SCORES=${PROJECT_SOURCE_DIR}/Resources/scores
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_play.sh)
 
+# arco render's loudness normalisation (EBU R128) and its comparison with a reference render.
+add_test(NAME cli.loudness_compare COMMAND ${CMAKE_COMMAND} -E env ARCO=$<TARGET_FILE:arco>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/loudness_compare.sh)
+
 # The engine's numbers in exact hex, for comparing two builds (scripts/compare-builds.sh).
 add_executable(arco_fingerprint tools/fingerprint.cpp)
 target_link_libraries(arco_fingerprint PRIVATE arco_physics)

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "commands/OptionParsing.h"
 #include "instrument/Instrument.h"
 #include "instrument/Preset.h"
 #include "util/Excerpt.h"
@@ -66,13 +67,15 @@ std::string subcommandNames(CLI::App& app)
     return names;
 }
 
+const std::vector<std::string> kStringChoices{"auto", "G", "D", "A", "E"};
+
 } // namespace
 
 void addInstrumentOptions(CLI::App& command, InstrumentChoice& choice)
 {
     const ParameterInfo& beta = parameterInfo(ParameterId::Beta);
     command.add_option("--string", choice.string, "String that plays: auto (by pitch), G, D, A or E")
-        ->check(CLI::IsMember({"auto", "G", "D", "A", "E"}, CLI::ignore_case))
+        ->check(CLI::IsMember(kStringChoices, CLI::ignore_case))
         ->capture_default_str()
         ->group("Instrument");
     command.add_option("--beta", choice.beta, "Bow position as a fraction of the sounding length (default: the preset's)")
@@ -80,6 +83,18 @@ void addInstrumentOptions(CLI::App& command, InstrumentChoice& choice)
         ->group("Instrument");
     command.add_option("--preset", choice.preset, "Preset: a factory preset name (presets/) or a path to a preset .json file")
         ->group("Instrument");
+}
+
+void checkInstrumentChoice(const InstrumentChoice& choice)
+{
+    bool known = false;
+    for (const std::string& s : kStringChoices)
+        known = known || CLI::detail::to_lower(s) == CLI::detail::to_lower(choice.string);
+    if (!known)
+        throw std::invalid_argument("--string must be auto, G, D, A or E, got " + excerpt(choice.string));
+    const ParameterInfo& beta = parameterInfo(ParameterId::Beta);
+    if (choice.beta)
+        requireRange("--beta", *choice.beta, beta.minimum, beta.maximum);
 }
 
 Preset resolvePreset(const std::string& nameOrPath)

@@ -35,6 +35,9 @@ struct InstrumentChoice {
 // --string (IsMember auto/G/D/A/E, case-insensitive), --beta (Range of the Beta parameter) and
 // --preset, in an "Instrument" group.
 void addInstrumentOptions(CLI::App& command, InstrumentChoice& choice);
+// The checks addInstrumentOptions' validators make, for callers that do not parse a command line (the
+// Python module): throws std::invalid_argument naming --string or --beta and the value.
+void checkInstrumentChoice(const InstrumentChoice& choice);
 // A preset by factory name ("sul-g", "Sul G") or by path (anything with a '/' or ending in .json).
 // Throws std::runtime_error naming the value.
 Preset resolvePreset(const std::string& nameOrPath);

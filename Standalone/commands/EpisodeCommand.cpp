@@ -11,6 +11,7 @@
 #include "commands/Commands.h"
 #include "commands/ControllerFactory.h"
 #include "commands/OptionParsing.h"
+#include "commands/ResearchRuns.h"
 #include "control/Episode.h"
 #include "io/CsvWriter.h"
 #include "io/OutputSet.h"
@@ -22,17 +23,12 @@ namespace arco::cli {
 namespace {
 
 struct EpisodeCommandOptions {
-    std::string string = "A";
+    EpisodeRequestOptions request;
     std::string controller = "lookup";
-    std::string start = "band";
     std::string map;
     std::string csv;
     std::string png;
     bool json = false;
-    double stepMs = 35.0;
-    double rateScale = 1.0;
-    double alphaTip = 0.5;
-    int maxSteps = 400;
 };
 
 void writeSteps(const EpisodeRecord& e, const AtomicFile& file)
@@ -52,34 +48,21 @@ void writeSteps(const EpisodeRecord& e, const AtomicFile& file)
 
 int runEpisodeCommand(const EpisodeCommandOptions& o)
 {
-    BowedStringSetup setup;
-    setup.geometry.string = openString(o.string);
-    EpisodeStart start;
-    if (!episodeStartFromId(o.start, start))
-        throw std::invalid_argument("unknown start '" + o.start + "' (expected band, cold, hot or dist)");
-    requireRange("--step-ms", o.stepMs, 1.0, 1000.0, "ms");
-    requireRange("--rate-scale", o.rateScale, 0.01, 100.0);
-    requireRange("--alpha-tip", o.alphaTip, 0.0, 1.0);
-    requireRange("--max-steps", o.maxSteps, 1, 100000);
+    const EpisodeRequest request = planEpisode(o.request);
+    const BowedStringSetup& setup = request.setup;
     OutputSet outputs;
     AtomicFile* csvFile = o.csv.empty() ? nullptr : &outputs.add("--csv", o.csv);
     AtomicFile* pngFile = o.png.empty() ? nullptr : &outputs.add("--png", o.png);
     ControllerChoice choice = makeController(o.controller, setup, o.map);
 
-    EpisodeOptions options;
-    options.control.stepSeconds = o.stepMs * 1e-3;
-    options.control.maxFrogForceStep *= o.rateScale;
-    options.control.maxBowSpeedStep *= o.rateScale;
-    options.control.alphaTip = o.alphaTip;
-    options.control.maxSteps = o.maxSteps;
-    const EpisodeRecord e = runEpisode(setup, *choice.controller, start, options);
+    const EpisodeRecord e = runEpisode(setup, *choice.controller, request.start, request.options);
     const EpisodeSummary& s = e.summary;
 
     if (csvFile)
         writeSteps(e, *csvFile);
     char title[256];
     std::snprintf(title, sizeof title, "%c string, %s, %s start: %d steps, %.1f%% Helmholtz%s", e.string,
-                  choice.description.c_str(), o.start.c_str(), s.steps, s.helmholtzPercent,
+                  choice.description.c_str(), o.request.start.c_str(), s.steps, s.helmholtzPercent,
                   s.completed ? "" : " (stroke did not reach the tip)");
     if (pngFile)
         writePng(renderEpisode(e, title), *pngFile);
@@ -114,19 +97,19 @@ void registerEpisode(CLI::App& app, int& exitCode)
 {
     auto o = std::make_shared<EpisodeCommandOptions>();
     CLI::App* sub = app.add_subcommand("episode", "Run one bow stroke under a controller from a named start");
-    sub->add_option("--string", o->string, "String: G, D, A or E")->capture_default_str();
+    sub->add_option("--string", o->request.string, "String: G, D, A or E")->capture_default_str();
     sub->add_option("--controller", o->controller, "lookup (map teacher), hold (no control), or a trained model file (.json)")->capture_default_str();
-    sub->add_option("--start", o->start, "band, cold, hot or dist (band start with a mid-stroke bow-speed override)")
+    sub->add_option("--start", o->request.start, "band, cold, hot or dist (band start with a mid-stroke bow-speed override)")
         ->capture_default_str();
     sub->add_option("--map", o->map, "Map for the lookup (default: Resources/maps/<S>-seconds.csv, the shipped map)");
     sub->add_option("--csv", o->csv, "Per-step record");
     sub->add_option("--png", o->png, "Plot: stick fraction and regime, commands, slip frequency per step");
     sub->add_flag("--json", o->json,
                   "Print {steps, helmholtz_percent, mean_stick_fraction, completed, final_s, non_finite_decisions}");
-    sub->add_option("--step-ms", o->stepMs, "Control interval Delta t, ms")->capture_default_str();
-    sub->add_option("--rate-scale", o->rateScale, "Multiplies both rate limits (0.05 N, 0.012 m/s)")->capture_default_str();
-    sub->add_option("--alpha-tip", o->alphaTip, "Transmission factor at the tip")->capture_default_str();
-    sub->add_option("--max-steps", o->maxSteps, "Step limit of an episode")->capture_default_str();
+    sub->add_option("--step-ms", o->request.stepMs, "Control interval Delta t, ms")->capture_default_str();
+    sub->add_option("--rate-scale", o->request.rateScale, "Multiplies both rate limits (0.05 N, 0.012 m/s)")->capture_default_str();
+    sub->add_option("--alpha-tip", o->request.alphaTip, "Transmission factor at the tip")->capture_default_str();
+    sub->add_option("--max-steps", o->request.maxSteps, "Step limit of an episode")->capture_default_str();
     sub->callback([o, &exitCode] { exitCode = runEpisodeCommand(*o); });
 }
 

@@ -11,6 +11,7 @@
 #include "commands/Commands.h"
 #include "commands/CommonOptions.h"
 #include "commands/OptionParsing.h"
+#include "commands/ResearchRuns.h"
 #include "control/MapFile.h"
 #include "control/MapGeneration.h"
 #include "io/OutputSet.h"
@@ -23,41 +24,30 @@ namespace arco::cli {
 namespace {
 
 struct MapOptions {
-    std::string string = "A";
-    std::string note;
-    std::string window = "periods";
+    MapRequestOptions request;
     std::string out;
     std::string png;
     bool noPng = false;
-    double beta = kDefaultBeta;
-    unsigned threads = 0;
     bool quiet = false;
 };
 
-int runMap(const MapOptions& o)
+int runMap(const MapOptions& options)
 {
-    BowedStringSetup setup;
-    setup.geometry.string = openString(o.string);
-    if (!o.note.empty())
-        setup.geometry.semitones = semitonesAbove(setup.geometry.string, o.note);
-    if (!(o.beta > 0.0 && o.beta < 0.5))
-        throw std::invalid_argument("--beta must lie in (0, 0.5), got " + number(o.beta));
-    setup.geometry.beta = o.beta;
-    MapGenerationSettings settings;
-    settings.threads = o.threads;
-    const AnalysisWindow::Unit unit = parseWindowUnit(o.window);
-    settings.window = unit == AnalysisWindow::Unit::Seconds ? secondsMapWindow() : periodsMapWindow();
-    const std::string out = o.out.empty() ? std::string("map-") + setup.geometry.string.name + "-" + o.window + ".csv" : o.out;
-    std::string png = o.png;
+    const MapRequestOptions& o = options.request;
+    const MapRequest request = planMap(o);
+    const BowedStringSetup& setup = request.setup;
+    const MapGenerationSettings& settings = request.settings;
+    const std::string out = options.out.empty() ? std::string("map-") + setup.geometry.string.name + "-" + o.window + ".csv" : options.out;
+    std::string png = options.png;
     // The figure's default name comes from the map file's; a map written to stdout has none.
-    if (png.empty() && !o.noPng && !isStandardOutput(out))
+    if (png.empty() && !options.noPng && !isStandardOutput(out))
         png = std::filesystem::path(out).replace_extension(".png").string();
     OutputSet outputs;
     AtomicFile& mapFile = outputs.add("--out", out);
-    AtomicFile* pngFile = png.empty() ? nullptr : &outputs.add(o.png.empty() ? "--png (by default --out with .png)" : "--png", png);
+    AtomicFile* pngFile = png.empty() ? nullptr : &outputs.add(options.png.empty() ? "--png (by default --out with .png)" : "--png", png);
 
     Progress progress(std::string("map ") + setup.geometry.string.name + " (" + o.window + ")",
-                      static_cast<std::size_t>(settings.grid.cellCount()), !o.quiet);
+                      static_cast<std::size_t>(settings.grid.cellCount()), !options.quiet);
     const auto t0 = std::chrono::steady_clock::now();
     const PlayabilityMap map = generateMap(setup, settings, [&](std::size_t, std::size_t) { progress.advance(); });
     progress.finish();
@@ -83,7 +73,8 @@ int runMap(const MapOptions& o)
 
 void registerMap(CLI::App& app, int& exitCode)
 {
-    auto o = std::make_shared<MapOptions>();
+    auto options = std::make_shared<MapOptions>();
+    MapRequestOptions* o = &options->request;
     CLI::App* sub = app.add_subcommand("map", "Generate a 33 x 33 playability map (contact force x bow speed)");
     sub->add_option("--string", o->string, "String: G, D, A or E")->capture_default_str();
     sub->add_option("--note", o->note, "Stopped note on that string, e.g. C5");
@@ -91,12 +82,12 @@ void registerMap(CLI::App& app, int& exitCode)
                     "seconds (80 ms settling, 80 ms window: the shipped map) or periods (140 settling periods, 60-period window)")
         ->capture_default_str();
     sub->add_option("--beta", o->beta, "Bow position, fraction of the sounding length")->capture_default_str();
-    sub->add_option("--out", o->out, "Map file (default map-<S>-<window>.csv)");
-    auto* png = sub->add_option("--png", o->png, "Figure (default: the map file's name with .png)");
-    sub->add_flag("--no-png", o->noPng, "Do not draw the figure")->excludes(png);
+    sub->add_option("--out", options->out, "Map file (default map-<S>-<window>.csv)");
+    auto* png = sub->add_option("--png", options->png, "Figure (default: the map file's name with .png)");
+    sub->add_flag("--no-png", options->noPng, "Do not draw the figure")->excludes(png);
     addThreadsOption(sub, o->threads);
-    sub->add_flag("--quiet", o->quiet, "No progress on stderr");
-    sub->callback([o, &exitCode] { exitCode = runMap(*o); });
+    sub->add_flag("--quiet", options->quiet, "No progress on stderr");
+    sub->callback([options, &exitCode] { exitCode = runMap(*options); });
 }
 
 } // namespace arco::cli

@@ -22,6 +22,29 @@ constexpr const char* kStringNames[] = {"G", "D", "A", "E"};
 
 nlohmann::json finiteOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
+// Exit status 1 when the render differs from its reference by more than the tolerance.
+int comparisonStatus(const RenderOutcome& r) { return r.comparison && !r.comparison->withinTolerance() ? 1 : 0; }
+
+void printLoudness(const LoudnessReport& l)
+{
+    std::printf("loudness %.1f LUFS integrated, true peak %.1f dBTP", l.integratedLufs, l.truePeakDbtp);
+    if (l.normalised)
+        std::printf(" (normalised: %+.2f dB%s)", l.gainDb, l.limitedByCeiling ? ", held below the true-peak ceiling" : "");
+    std::printf("\n");
+}
+
+void printComparison(const Comparison& c, int sampleRate)
+{
+    std::printf("compare  %s: max difference %.1f dBFS, RMS %.1f dBFS, tolerance %.1f dB: %s\n", c.reference.c_str(),
+                c.maxDifferenceDb, c.rmsDifferenceDb, c.toleranceDb, c.withinTolerance() ? "same" : "DIFFERENT");
+    if (c.firstDifference < 0)
+        std::printf("         every sample is identical\n");
+    else
+        std::printf("         first difference at sample %lld (%.6f s): %.9g here, %.9g in the reference\n",
+                    static_cast<long long>(c.firstDifference), static_cast<double>(c.firstDifference) / sampleRate,
+                    c.renderAtFirst, c.referenceAtFirst);
+}
+
 struct RenderCommandOptions {
     RenderJob job;
     bool json = false;
@@ -55,12 +78,23 @@ int runRender(RenderCommandOptions& o)
                                              {"helmholtz_share", finiteOrNull(st.helmholtzShare)}};
         }
         j["mean_cpp_db"] = finiteOrNull(r.summary.meanCepstralPeakProminence);
+        j["loudness_lufs"] = finiteOrNull(r.loudness.integratedLufs);
+        j["true_peak_dbtp"] = finiteOrNull(r.loudness.truePeakDbtp);
+        if (r.loudness.normalised)
+            j["loudness_gain_db"] = r.loudness.gainDb, j["limited_by_true_peak"] = r.loudness.limitedByCeiling;
+        if (r.comparison) {
+            const Comparison& c = *r.comparison;
+            j["compare"] = {{"reference", c.reference}, {"max_difference_dbfs", finiteOrNull(c.maxDifferenceDb)},
+                            {"rms_difference_dbfs", finiteOrNull(c.rmsDifferenceDb)},
+                            {"first_difference", c.firstDifference < 0 ? nlohmann::json() : nlohmann::json(c.firstDifference)},
+                            {"tolerance_db", c.toleranceDb}, {"within_tolerance", c.withinTolerance()}};
+        }
         j["render_seconds"] = r.stats.wallSeconds;
         j["realtime_factor"] = realtime;
         for (const WrittenFile& f : r.written)
             j["wrote"].push_back(f.path);
         std::printf("%s\n", j.dump(2).c_str());
-        return 0;
+        return comparisonStatus(r);
     }
     std::printf("rendered %.2f s (%lld samples at %d Hz) in %.2f s, %.1fx real time\n", duration,
                 static_cast<long long>(r.stats.samples), o.job.sampleRate, r.stats.wallSeconds, realtime);
@@ -81,8 +115,11 @@ int runRender(RenderCommandOptions& o)
         std::printf("mean CPP -  (the instrument reported no cepstral peak prominence)\n");
     if (r.stats.droppedStepReports)
         std::printf("warning: %u control-step reports were dropped\n", r.stats.droppedStepReports);
+    printLoudness(r.loudness);
     reportWritten(r.written);
-    return 0;
+    if (r.comparison)
+        printComparison(*r.comparison, o.job.sampleRate);
+    return comparisonStatus(r);
 }
 
 } // namespace
@@ -95,6 +132,8 @@ void registerRender(CLI::App& app, int& exitCode)
     sub->footer("Examples:\n"
                 "  arco render --midi song.mid -o song.wav\n"
                 "  arco render --score Resources/scores/demo-phrase.json -o phrase.wav --png phrase.png --json\n"
+                "  arco render --score phrase.json -o phrase.wav --loudness -23 --true-peak -1\n"
+                "  arco render --score phrase.json -o new.wav --compare reference/phrase.wav --tolerance-db -100\n"
                 "The score format is described in docs/score.md.");
     auto* midi = sub->add_option("--midi", j.midi, "Standard MIDI file (type 0 or 1) to render")->group("Input");
     auto* score = sub->add_option("--score", j.score, "Timed gesture score (JSON, docs/score.md) to render")->group("Input");
@@ -102,22 +141,35 @@ void registerRender(CLI::App& app, int& exitCode)
     score->excludes(midi);
     sub->add_option("-o,--out", j.out, "WAV file to write")->required()->group("Output");
     sub->add_option("--sample-rate", j.sampleRate, "Output sample rate, Hz")
-        ->check(CLI::Range(44100, 192000))
+        ->check(CLI::Range(kMinRenderSampleRate, kMaxRenderSampleRate))
         ->capture_default_str();
     sub->add_option("--bit-depth", j.bitDepth, "Sample format: 16, 24 (PCM) or 32f (float)")
         ->check(CLI::IsMember({"16", "24", "32f"}))
         ->capture_default_str();
     sub->add_option("--block-size", j.blockSize, "Samples per process() call (the output does not depend on it)")
-        ->check(CLI::Range(1, 16384))
+        ->check(CLI::Range(1, kMaxRenderBlockSize))
         ->capture_default_str();
     sub->add_option("--tail", j.tailSeconds, "Seconds rendered after the input ends, for the strings to ring")
-        ->check(CLI::Range(0.0, 60.0))
+        ->check(CLI::Range(0.0, kMaxTailSeconds))
         ->capture_default_str();
     addInstrumentOptions(*sub, j.instrument);
     sub->add_option("--stems", j.stemsDirectory, "Directory for one WAV per string (G.wav D.wav A.wav E.wav), summing to the mix")
         ->group("Output");
     sub->add_option("--meters", j.meters, "CSV with one row per control step and string")->group("Output");
     sub->add_option("--png", j.png, "Figure of the phrase: waveform, commands and eta per string")->group("Output");
+    sub->add_option("--loudness", j.loudness, "Normalise to this EBU R128 integrated loudness, LUFS (e.g. -23, -14)")
+        ->check(CLI::Range(kMinLoudnessLufs, kMaxLoudnessLufs))
+        ->group("Loudness");
+    sub->add_option("--true-peak", j.truePeakCeiling, "True-peak ceiling kept by --loudness, dBTP")
+        ->check(CLI::Range(kMinTruePeakCeiling, 0.0))
+        ->capture_default_str()
+        ->group("Loudness");
+    sub->add_option("--compare", j.compare, "Reference WAV: compare the output with it, exit 1 if they differ (docs/render-tests.md)")
+        ->group("Render test");
+    sub->add_option("--tolerance-db", j.toleranceDb, "Largest difference from the reference that passes, dB re full scale")
+        ->check(CLI::Range(kMinToleranceDb, 0.0))
+        ->capture_default_str()
+        ->group("Render test");
     addJsonFlag(*sub, o->json);
     addQuietFlag(*sub, o->quiet);
     sub->callback([o, midi, score, &exitCode] {

@@ -3,12 +3,15 @@
 // write the WAV and whichever of stems, meters CSV and figure were asked for, all or nothing.
 // The command and the benchmark both call it.
 
+#include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "commands/CommonOptions.h"
 #include "render/OfflineRender.h"
+#include "render/ReferenceCompare.h"
 
 namespace arco::cli {
 
@@ -24,7 +27,30 @@ struct RenderJob {
     std::string meters;
     std::string png;
     InstrumentChoice instrument;
+    std::optional<double> loudness;  // LUFS: normalise the output to this integrated loudness
+    double truePeakCeiling = -1.0;   // dBTP: the normalised output's true peak stays at or below it
+    std::string compare;             // a reference WAV to compare the written output with
+    double toleranceDb = -100.0;     // dB re full scale: the largest difference that counts as the same
     bool progress = false;  // a progress line on stderr (the caller decides: terminal and not --quiet)
+};
+
+// The ranges the command line's parser enforces, shared with the Python module.
+inline constexpr int kMinRenderSampleRate = 44100;
+inline constexpr int kMaxRenderSampleRate = 192000;
+inline constexpr int kMaxRenderBlockSize = 16384;
+inline constexpr double kMaxTailSeconds = 60.0;
+inline constexpr double kMinLoudnessLufs = -70.0;  // EBU R128's absolute gate
+inline constexpr double kMaxLoudnessLufs = 0.0;
+inline constexpr double kMinTruePeakCeiling = -60.0;  // dBTP (the ceiling's top is 0 dBTP)
+inline constexpr double kMinToleranceDb = -400.0;     // below any difference a double can show
+
+struct LoudnessReport {
+    double integratedLufs = 0.0;  // of the output as written; -inf for silence or under 400 ms
+    double truePeakDbtp = 0.0;    // of the output as written; -inf for silence
+    bool normalised = false;      // a --loudness target was given
+    double gainDb = 0.0;          // what normalising applied
+    bool limitedByCeiling = false;
+    double samplePeak = 0.0;      // largest |sample| of the output (normaliseLoudness only)
 };
 
 struct RenderOutcome {
@@ -33,7 +59,28 @@ struct RenderOutcome {
     std::size_t clippedSamples = 0;
     std::vector<WrittenFile> written;
     double inputSeconds = 0.0;  // the input's own length, before the tail
+    LoudnessReport loudness;
+    std::optional<Comparison> comparison;  // with job.compare
 };
+
+// Checks the settings that need no file: sample rate, block size, tail, string, beta, loudness
+// target and ceiling, tolerance. Throws std::invalid_argument naming the option.
+void checkRenderSettings(const RenderJob& job);
+
+// The job's input, read and checked, as a timeline at its rate; and the title of its figure.
+struct RenderInput {
+    Timeline timeline;
+    std::string title;
+};
+RenderInput readRenderInput(const RenderJob& job);
+
+// The instrument that plays the job: prepared at its rate and block size, preset, string and beta set.
+std::unique_ptr<Instrument> makeRenderInstrument(const RenderJob& job);
+RenderSettings renderSettings(const RenderJob& job);
+
+// Measures the whole render and, with a target, scales the mix and the stems (which sum to it) to it.
+LoudnessReport normaliseLoudness(std::vector<float>& mix, std::array<std::vector<float>, kStringCount>& stems,
+                                 int sampleRate, std::optional<double> targetLufs, double ceilingDbtp);
 
 // Throws with a message naming the bad value; on any failure nothing is written.
 RenderOutcome runRenderJob(const RenderJob& job);

@@ -1,0 +1,73 @@
+#include "render/ReferenceCompare.h"
+
+#include <sndfile.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "io/WavWriter.h"
+
+namespace arco::cli {
+
+namespace {
+
+double decibels(double amplitude)
+{
+    return amplitude > 0.0 ? 20.0 * std::log10(amplitude) : -std::numeric_limits<double>::infinity();
+}
+
+} // namespace
+
+void checkReference(const std::filesystem::path& reference, int sampleRate, std::int64_t frames, int channels)
+{
+    const std::string name = "--compare '" + reference.string() + "'";
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(reference, ec))
+        throw std::invalid_argument(name + ": no such file");
+    SF_INFO info{};
+    SNDFILE* file = sf_open(reference.c_str(), SFM_READ, &info);
+    if (!file)
+        throw std::invalid_argument(name + ": not a sound file libsndfile can read (" + sf_strerror(nullptr) + ")");
+    sf_close(file);
+    if (info.samplerate != sampleRate)
+        throw std::invalid_argument(name + ": sample rate " + std::to_string(info.samplerate) +
+                                    " Hz, the render's is " + std::to_string(sampleRate) + " Hz");
+    if (info.channels != channels)
+        throw std::invalid_argument(name + ": " + std::to_string(info.channels) + " channels, the render has " +
+                                    std::to_string(channels));
+    if (info.frames != frames)
+        throw std::invalid_argument(name + ": length " + std::to_string(info.frames) + " samples, the render's is " +
+                                    std::to_string(frames));
+}
+
+Comparison compareWithReference(const std::filesystem::path& rendered, const std::filesystem::path& reference,
+                                double toleranceDb)
+{
+    double renderedRate = 0.0, referenceRate = 0.0;
+    const std::vector<double> a = readWav(rendered, renderedRate);
+    const std::vector<double> b = readWav(reference, referenceRate);
+    if (a.size() != b.size() || renderedRate != referenceRate)
+        throw std::runtime_error("'" + reference.string() + "' changed while it was being compared");
+    Comparison c;
+    c.reference = reference.string();
+    c.toleranceDb = toleranceDb;
+    double maxDifference = 0.0, sumOfSquares = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const double d = std::abs(a[i] - b[i]);
+        if (d > 0.0 && c.firstDifference < 0) {
+            c.firstDifference = static_cast<std::int64_t>(i);
+            c.renderAtFirst = a[i];
+            c.referenceAtFirst = b[i];
+        }
+        maxDifference = std::max(maxDifference, d);
+        sumOfSquares += d * d;
+    }
+    c.maxDifferenceDb = decibels(maxDifference);
+    c.rmsDifferenceDb = a.empty() ? decibels(0.0) : decibels(std::sqrt(sumOfSquares / static_cast<double>(a.size())));
+    return c;
+}
+
+} // namespace arco::cli
