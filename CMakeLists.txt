@@ -19,6 +19,24 @@ option(ARCO_NATIVE "Tune for the build machine (-march=native)" OFF)
 option(ARCO_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ARCO_BUILD_PLUGIN "Build the JUCE plugin (VST3, LV2, Standalone; needs Debian's juce-modules-source)" ON)
 
+# The Python module `arco` (Python/, docs/python.md): on by default when pybind11 and the Python
+# headers are there, off in a sanitizer build (an instrumented extension cannot be loaded into an
+# uninstrumented python3). Debian's /usr/bin/python3 is preferred, since that is where the
+# install script's python3-numpy and python3-pytest go; -DPython3_EXECUTABLE=... chooses another.
+set(ARCO_PYTHON_DEFAULT OFF)
+if(NOT ARCO_SANITIZE)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(ARCO_PYTHON_DEFAULT ON)
+  endif()
+endif()
+option(ARCO_BUILD_PYTHON "Build the Python module arco (needs pybind11-dev, python3-dev)" ${ARCO_PYTHON_DEFAULT})
+
 # A compiler cache, when the machine has one (scripts/install-deps.sh installs it): rebuilds after a
 # branch switch, and the sanitizer build's objects across clones, come from the cache. The base
 # directory makes the cached paths relative, so two clones of the project share one cache.
@@ -29,9 +47,10 @@ if(ARCO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-# The plugin is a shared object that links the engine's static libraries: they are compiled as
-# position-independent code, without the interposition that would stop GCC inlining across them.
-if(ARCO_BUILD_PLUGIN)
+# The plugin and the Python module are shared objects that link the engine's static libraries: they
+# are compiled as position-independent code, without the interposition that would stop GCC inlining
+# across them.
+if(ARCO_BUILD_PLUGIN OR ARCO_BUILD_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     add_compile_options(-fno-semantic-interposition)
@@ -73,4 +92,9 @@ if(ARCO_BUILD_TESTS)
   if(ARCO_BUILD_PLUGIN)
     add_subdirectory(PluginTests)
   endif()
+endif()
+
+# After enable_testing(), so that its pytest suites register with CTest.
+if(ARCO_BUILD_PYTHON)
+  add_subdirectory(Python)
 endif()
