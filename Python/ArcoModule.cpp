@@ -48,6 +48,16 @@ PYBIND11_MODULE(arco, m)
             PyErr_SetString(PyExc_ValueError, keywordNames(e.what()).c_str());
         }
     });
+    // Every call returns NumPy arrays: an interpreter without NumPy is told so now, with the one the
+    // module was built for, rather than at the first call.
+    try {
+        py::module_::import("numpy");
+    } catch (const py::error_already_set&) {
+        const std::string executable = py::module_::import("sys").attr("executable").cast<std::string>();
+        throw py::import_error("arco returns NumPy arrays, and this Python (" + executable +
+                               ") has no numpy: use the interpreter arco was built for (" ARCO_PYTHON_EXECUTABLE
+                               ") or install numpy (Debian: python3-numpy)");
+    }
     bindSimulate(m);
     bindPlayabilityMap(m);
     bindEpisode(m);

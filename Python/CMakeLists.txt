@@ -4,6 +4,7 @@
 file(GLOB ARCO_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(arco_python MODULE NO_EXTRAS ${ARCO_PYTHON_SOURCES})
 target_link_libraries(arco_python PRIVATE arco_cli)
+target_compile_definitions(arco_python PRIVATE ARCO_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}")
 # build/Python/arco.<abi>.so: PYTHONPATH=build/Python is enough to import it from the build tree.
 set_target_properties(arco_python PROPERTIES OUTPUT_NAME arco LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
