@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -148,8 +149,8 @@ TEST_CASE("step reports are summarised and streamed, and the figure keeps a boun
 namespace {
 
 // The peak resident memory (KB) of a child process that renders `seconds` of a silent MIDI file
-// with every output but the stems.
-long peakKilobytesOfRender(const arco::testing::TempDirectory& dir, double seconds)
+// with every output but the stems (normalised to `loudness` LUFS when given).
+long peakKilobytesOfRender(const arco::testing::TempDirectory& dir, double seconds, std::optional<double> loudness = {})
 {
     const fs::path midi = dir.path / ("silent-" + std::to_string(static_cast<int>(seconds)) + ".mid");
     arco::testing::TrackBuilder track;
@@ -167,6 +168,7 @@ long peakKilobytesOfRender(const arco::testing::TempDirectory& dir, double secon
             job.png = (dir.path / "p.png").string();
             job.bitDepth = "16";
             job.tailSeconds = 0.0;
+            job.loudness = loudness;
             (void)runRenderJob(job);
         } catch (...) {
             code = 1;
@@ -192,4 +194,19 @@ TEST_CASE("a long silent render streams: its peak memory is that of a render a t
     // Kept in memory, 135 s more of 16-bit mono would be 13 MB, of float 26 MB.
     CHECK(longRun - shortRun < 3 * 1024);
     WARN("peak RSS of a silent render: 15 s " << shortRun << " KB, 150 s " << longRun << " KB");
+}
+
+TEST_CASE("a --loudness render streams too: two passes through float temporaries, not memory", "[render][streaming]")
+{
+    arco::testing::TempDirectory dir("render-memory-loudness");
+    const long shortRun = peakKilobytesOfRender(dir, 15.0, -23.0);
+    const long longRun = peakKilobytesOfRender(dir, 150.0, -23.0);
+    INFO("peak RSS with --loudness: 15 s " << shortRun << " KB, 150 s " << longRun << " KB");
+    // Kept in memory as floats until its gain is known, 135 s more would be 26 MB.
+    CHECK(longRun - shortRun < 3 * 1024);
+    std::size_t leftovers = 0;
+    for (const auto& entry : fs::directory_iterator(dir.path))
+        leftovers += entry.path().filename().string().find(".tmp-") != std::string::npos ? 1 : 0;
+    CHECK(leftovers == 0);
+    WARN("peak RSS of a silent --loudness render: 15 s " << shortRun << " KB, 150 s " << longRun << " KB");
 }

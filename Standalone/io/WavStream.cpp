@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 namespace arco::cli {
 
@@ -113,5 +114,44 @@ void WavStream::commit()
     close();
     file_.commit();
 }
+
+WavReader::WavReader(const std::filesystem::path& path) : path_(path)
+{
+    SF_INFO info{};
+    handle_ = sf_open(path.c_str(), SFM_READ, &info);
+    if (!handle_)
+        throw std::runtime_error("cannot read '" + path.string() + "': " + sf_strerror(nullptr));
+    frames_ = info.frames;
+    sampleRate_ = info.samplerate;
+    channels_ = info.channels;
+}
+
+WavReader::~WavReader()
+{
+    if (handle_)
+        sf_close(handle_);
+}
+
+template <typename T> std::size_t WavReader::readFrames(T* samples, std::size_t count)
+{
+    sf_count_t got = 0;
+    if (channels_ == 1) {
+        if constexpr (std::is_same_v<T, float>)
+            got = sf_readf_float(handle_, samples, static_cast<sf_count_t>(count));
+        else
+            got = sf_readf_double(handle_, samples, static_cast<sf_count_t>(count));
+    } else {
+        interleaved_.resize(count * static_cast<std::size_t>(channels_));
+        got = sf_readf_double(handle_, interleaved_.data(), static_cast<sf_count_t>(count));
+        for (sf_count_t i = 0; i < got; ++i)
+            samples[i] = static_cast<T>(interleaved_[static_cast<std::size_t>(i) * static_cast<std::size_t>(channels_)]);
+    }
+    if (got < 0 || sf_error(handle_) != SF_ERR_NO_ERROR)
+        throw std::runtime_error("cannot read '" + path_.string() + "': " + sf_strerror(handle_));
+    return static_cast<std::size_t>(got);
+}
+
+std::size_t WavReader::read(double* samples, std::size_t count) { return readFrames(samples, count); }
+std::size_t WavReader::read(float* samples, std::size_t count) { return readFrames(samples, count); }
 
 } // namespace arco::cli

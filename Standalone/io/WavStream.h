@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <vector>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -55,6 +56,8 @@ public:
     void commit();
 
     const std::filesystem::path& destination() const { return file_.destination(); }
+    // Where the samples are until commit() (a two-pass render reads them back after close()).
+    const std::filesystem::path& temporaryPath() const { return file_.tempPath(); }
     bool rf64() const { return rf64_; }
     std::size_t frames() const { return frames_; }
     std::size_t clippedSamples() const { return clipped_; }
@@ -67,6 +70,32 @@ private:
     bool rf64_ = false;
     std::size_t frames_ = 0;
     std::size_t clipped_ = 0;
+};
+
+// Reads the first channel of a sound file block by block, in bounded memory (render comparisons,
+// the second pass of a --loudness render). Throws std::runtime_error naming the path.
+class WavReader {
+public:
+    explicit WavReader(const std::filesystem::path& path);
+    ~WavReader();
+    WavReader(const WavReader&) = delete;
+    WavReader& operator=(const WavReader&) = delete;
+
+    // Up to `count` frames of the first channel; returns how many were read (0 at the end).
+    std::size_t read(double* samples, std::size_t count);
+    std::size_t read(float* samples, std::size_t count);
+
+    std::int64_t frames() const { return frames_; }
+    int sampleRate() const { return sampleRate_; }
+
+private:
+    template <typename T> std::size_t readFrames(T* samples, std::size_t count);
+    std::filesystem::path path_;
+    sf_private_tag* handle_ = nullptr;
+    std::int64_t frames_ = 0;
+    int sampleRate_ = 0;
+    int channels_ = 1;
+    std::vector<double> interleaved_;
 };
 
 } // namespace arco::cli

@@ -43,7 +43,7 @@ fi
 # Text summary and the "wrote" lines.
 if out=$("$arco" render --score "$scores/demo-phrase.json" -o text.wav --quiet 2>&1); then
   [[ $out == *"wrote    text.wav (24-bit PCM, 48000 Hz"* && $out == *"mean eta"* ]] && pass || fail "render summary: $out"
-  # CPP is in nepers (docs/cpp.md), as the editor says (issue 21, item 17).
+  # CPP is in nepers (docs/cepstral-peak-prominence.md), as the editor says (issue 21, item 17).
   grep -Eq '^mean CPP [0-9.]+ Np' <<< "$out" && pass || fail "render summary's CPP unit: $out"
 else
   fail "render (text summary) failed: $out"
