@@ -21,14 +21,14 @@ namespace {
 
 ModelScaling someScaling()
 {
-    ModelScaling s;
+    Eigen::RowVectorXd inputMean(kModelInputs), inputStd(kModelInputs), outputMean(kModelOutputs), outputStd(kModelOutputs);
     for (int k = 0; k < kModelInputs; ++k) {
-        s.inputMean[static_cast<std::size_t>(k)] = 0.1 * k;
-        s.inputStd[static_cast<std::size_t>(k)] = 1.0 + k;
+        inputMean[k] = 0.1 * k;
+        inputStd[k] = 1.0 + k;
     }
-    s.outputMean = {0.001, -0.002};
-    s.outputStd = {0.03, 0.007};
-    return s;
+    outputMean << 0.001, -0.002;
+    outputStd << 0.03, 0.007;
+    return {Normalizer(inputMean, inputStd), Normalizer(outputMean, outputStd)};
 }
 
 std::filesystem::path shipped(const char* name)
@@ -53,8 +53,8 @@ TEST_CASE("weights files round-trip for every architecture", "[controllers]")
         INFO(architectureId(a));
         REQUIRE(back.model->architecture() == a);
         CHECK(back.model->parameters() == model->parameters());
-        CHECK(back.scaling.inputStd == someScaling().inputStd);
-        CHECK(back.scaling.outputMean == someScaling().outputMean);
+        CHECK(back.scaling.inputs.stdDev() == someScaling().inputs.stdDev());
+        CHECK(back.scaling.outputs.mean() == someScaling().outputs.mean());
         CHECK(back.provenance.seed == 17);
         CHECK(back.provenance.string == 'D');
         CHECK(formatModel(*back.model, back.scaling, back.provenance) == text);

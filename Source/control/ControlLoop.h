@@ -1,85 +1,65 @@
 #pragma once
-// The bow-control loop (paper section "Formulation"). Each control step runs the string for
-// Delta t under the current commands, carrying its state across steps; analyses the last 60% of
-// the step; builds the feature vector; asks a controller for increments; rate-limits them; clamps
-// the commands to the box; and advances the stroke position by v_b Delta t / L_bow.
+// The paper's bow-control loop, for episodes (paper section "Formulation"): a thin runner over the
+// one bowing loop (control/BowingLoop) in the paper's configuration. Each control step runs the
+// string for Delta t under commands held for the step, carrying its state across steps; analyses
+// the last 60% of the step; builds the feature vector; asks a controller for increments;
+// rate-limits them; clamps the commands to the box; and advances the stroke position by
+// v_b Delta t / L_bow.
 //
-// The loop runs sample by sample (processSample), so a plugin can drive it from its audio callback
-// with any block size; offline code calls runStep(). All buffers are sized at construction:
-// nothing allocates after that.
+// The loop runs sample by sample (processSample), or a whole step at a time (runStep). All buffers
+// are sized at construction: nothing allocates after that.
 
-#include <vector>
-
-#include "control/BowController.h"
-#include "control/EpisodeRecord.h"
-#include "physics/BowStroke.h"
-#include "physics/BowedString.h"
+#include "control/BowCommands.h"
+#include "control/BowingLoop.h"
 
 namespace arco {
 
-struct BowCommands {
-    double frogForce = 1.6;   // N
-    double bowSpeed = 0.30;   // m/s
-};
-
 class ControlLoop {
 public:
-    ControlLoop(const BowedStringSetup& string, const ControlSettings& settings = {});
+    ControlLoop(const BowedStringSetup& string, const ControlSettings& settings = {})
+        : loop_(string, settings, BowingLoopOptions::paper())
+    {
+    }
 
     // Starts a stroke at the frog (s = 0, or `strokePosition`) with these commands. The string keeps
     // its state unless resetString is true (an episode starts from a string at rest).
     void startStroke(const BowCommands& commands, BowController& controller, double strokePosition = 0.0,
-                     bool resetString = true);
+                     bool resetString = true)
+    {
+        loop_.placeBow(strokePosition, 1);
+        loop_.startStroke(commands, &controller, resetString);
+    }
 
     // One audio sample of the string under the current commands. At the end of each control step it
     // analyses the step, consults the controller and updates the commands. Returns the bridge force.
-    double processSample();
-
+    double processSample() { return loop_.processSample(); }
     // Runs one whole control step (offline). Returns the record of that step.
-    const ControlStepRecord& runStep();
+    const ControlStepRecord& runStep() { return loop_.runStep(); }
 
     // Forces the bow speed for the coming steps (the disturbance protocol): the command itself is set,
     // so the controller sees it and must climb back at the rate limit when the override ends.
-    void overrideBowSpeed(double speed, int steps);
+    void overrideBowSpeed(double speed, int steps) { loop_.overrideBowSpeed(speed, steps); }
     // Scales the friction characteristic from the next sample on (rosin depleting; paper "A Disturbance the Commands Cannot See").
-    void setFrictionScale(double scale) { string_.setFrictionScale(scale); }
+    void setFrictionScale(double scale) { loop_.string().setFrictionScale(scale); }
 
-    bool strokeComplete() const { return stroke_.position >= settings_.strokeEnd; }
-    int stepsDone() const { return stepsDone_; }
+    bool strokeComplete() const { return loop_.strokeComplete(); }
+    int stepsDone() const { return loop_.stepsDone(); }
     // Steps of this stroke whose controller answer was NaN or infinite (commands held instead).
-    int nonFiniteDecisions() const { return nonFiniteDecisions_; }
-    const BowCommands& commands() const { return commands_; }
-    double strokePosition() const { return stroke_.position; }
-    const ControlStepRecord& lastStep() const { return last_; }
-    const ControlFeatures& lastFeatures() const { return features_; }
-    const ControlSettings& settings() const { return settings_; }
-    const CommandBox& box() const { return box_; }
-    const BowedString& string() const { return string_; }
-    int samplesPerStep() const { return samplesPerStep_; }
-    double targetF0() const { return targetF0_; }
-    double targetAmplitude() const { return targetAmplitude_; }
+    int nonFiniteDecisions() const { return loop_.nonFiniteDecisions(); }
+    const BowCommands& commands() const { return loop_.commands(); }
+    double strokePosition() const { return loop_.stroke().position; }
+    const ControlStepRecord& lastStep() const { return loop_.lastStep(); }
+    const ControlFeatures& lastFeatures() const { return loop_.lastFeatures(); }
+    const ControlSettings& settings() const { return loop_.settings(); }
+    const CommandBox& box() const { return loop_.box(); }
+    const BowedString& string() const { return loop_.string(); }
+    int samplesPerStep() const { return loop_.samplesPerStep(); }
+    double targetF0() const { return loop_.targetF0(); }
+    double targetAmplitude() const { return loop_.targetAmplitude(); }
+    const BowingLoop& loop() const { return loop_; }
 
 private:
-    void finishStep();
-
-    BowedString string_;
-    ControlSettings settings_;
-    CommandBox box_;
-    BowController* controller_ = nullptr;
-    BowStroke stroke_;
-    BowCommands commands_;
-    int samplesPerStep_ = 0;
-    int analysedSamples_ = 0;
-    int sampleInStep_ = 0;
-    int stepsDone_ = 0;
-    int overrideSteps_ = 0;
-    int nonFiniteDecisions_ = 0;
-    double overrideSpeed_ = 0.0;
-    double contactForce_ = 0.0;
-    double targetF0_ = 0.0, targetAmplitude_ = 0.0;
-    std::vector<double> velocity_, displacement_;  // the analysed part of the current step
-    ControlFeatures features_{};
-    ControlStepRecord current_{}, last_{};
+    BowingLoop loop_;
 };
 
 } // namespace arco

@@ -1,14 +1,9 @@
 #include "control/ControlStep.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace arco {
-
-namespace {
-
-double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
-
-} // namespace
 
 ControlFeatures controlFeatures(const StickSlipMetrics& m, double strokePosition, double amplitude, double targetF0,
                                 double targetAmplitude, const BowCommands& commands, const ControlSettings& settings)
@@ -19,8 +14,8 @@ ControlFeatures controlFeatures(const StickSlipMetrics& m, double strokePosition
     z[kStroke] = strokePosition;
     z[kRegimeLabel] = regimeLabel(m.regime);
     z[kStick] = m.stickFraction;
-    z[kFrequencyError] = std::isfinite(m.slipFrequency) ? clamp(targetF0 - m.slipFrequency, -fClip, fClip) : fClip;
-    z[kAmplitudeError] = amplitude > 0.0 ? clamp(std::log10(targetAmplitude / amplitude), -aClip, aClip) : aClip;
+    z[kFrequencyError] = std::isfinite(m.slipFrequency) ? std::clamp(targetF0 - m.slipFrequency, -fClip, fClip) : fClip;
+    z[kAmplitudeError] = amplitude > 0.0 ? std::clamp(std::log10(targetAmplitude / amplitude), -aClip, aClip) : aClip;
     z[kFrogForce] = commands.frogForce;
     z[kBowSpeed] = commands.bowSpeed;
     return z;
@@ -30,14 +25,10 @@ BowCommands applyIncrement(const BowCommands& commands, ControlIncrement inc, co
                            const CommandBox& box, bool& nonFinite)
 {
     nonFinite = !std::isfinite(inc.frogForce) || !std::isfinite(inc.bowSpeed);
-    if (!std::isfinite(inc.frogForce))
-        inc.frogForce = 0.0;
-    if (!std::isfinite(inc.bowSpeed))
-        inc.bowSpeed = 0.0;
-    inc.frogForce = clamp(inc.frogForce, -settings.maxFrogForceStep, settings.maxFrogForceStep);
-    inc.bowSpeed = clamp(inc.bowSpeed, -settings.maxBowSpeedStep, settings.maxBowSpeedStep);
-    return {clamp(commands.frogForce + inc.frogForce, box.frogForceMin, box.frogForceMax),
-            clamp(commands.bowSpeed + inc.bowSpeed, box.bowSpeedMin, box.bowSpeedMax)};
+    if (nonFinite)
+        inc = {};
+    inc = limitRate(inc, settings);
+    return clampToBox({commands.frogForce + inc.frogForce, commands.bowSpeed + inc.bowSpeed}, box);
 }
 
 } // namespace arco

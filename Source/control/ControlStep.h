@@ -1,10 +1,10 @@
 #pragma once
-// The arithmetic at the end of one control step, shared by the offline loop and the instrument:
-// the feature vector z from the step's diagnostics, and the rate-limited, boxed commands that follow
-// from a controller's answer.
+// The arithmetic at the end of one control step, which the bowing loop (control/BowingLoop) runs
+// for the episodes and the instrument alike: the feature vector z from the step's diagnostics, and
+// the rate-limited, boxed commands that follow from a controller's answer.
 
+#include "control/BowCommands.h"
 #include "control/BowController.h"
-#include "control/ControlLoop.h"
 #include "diagnostics/StickSlipAnalysis.h"
 
 namespace arco {
@@ -17,7 +17,9 @@ ControlFeatures controlFeatures(const StickSlipMetrics& metrics, double strokePo
                                 const ControlSettings& settings);
 
 // The commands after an increment: each component limited to its rate, the result clamped into the
-// box. A component that is not finite is taken as no change, and `nonFinite` says so.
+// box. A non-finite answer cannot be rate-limited into a command: when either component is NaN or
+// infinite both commands are held (a zero increment) and `nonFinite` says so, so that a broken
+// controller does not read as a quiet success.
 BowCommands applyIncrement(const BowCommands& commands, ControlIncrement increment, const ControlSettings& settings,
                            const CommandBox& box, bool& nonFinite);
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "physics/BowStroke.h"
+
 namespace arco {
 
 MapLookupController::MapLookupController(const PlayabilityMap& map, LookupMetric metric)
@@ -19,7 +21,7 @@ MapLookupController::MapLookupController(const PlayabilityMap& map, LookupMetric
 bool MapLookupController::target(double s, double frogForce, double bowSpeed, const ControlSettings& settings,
                                  const CommandBox& box, double& targetFrogForce, double& targetBowSpeed) const
 {
-    const double alpha = 1.0 - (1.0 - settings.alphaTip) * s;
+    const double alpha = BowStroke::transmission(settings.alphaTip, s);
     if (!(alpha > 0.0))
         return false;
     const bool steps = metric_ == LookupMetric::ControlSteps;

@@ -34,14 +34,10 @@ std::array<double, 2> inSampleR2(SequenceModel& model, const TrainingResult& fit
     const std::array<double, 2> mean{sum[0] / static_cast<double>(n), sum[1] / static_cast<double>(n)};
     const ModelScaling scaling = modelScaling(fit.inputs, fit.outputs);
     for (const Trajectory& t : data.trajectories) {
-        Eigen::MatrixXd x = t.features;
-        for (Eigen::Index r = 0; r < x.rows(); ++r)
-            for (int c = 0; c < kModelInputs; ++c)
-                x(r, c) = (x(r, c) - scaling.inputMean[static_cast<std::size_t>(c)]) / scaling.inputStd[static_cast<std::size_t>(c)];
-        const Eigen::MatrixXd y = model.forward(x);
+        const Eigen::MatrixXd y = scaling.outputs.invert(model.forward(scaling.inputs.apply(t.features)));
         for (Eigen::Index r = 0; r < y.rows(); ++r)
             for (int k = 0; k < 2; ++k) {
-                const double predicted = y(r, k) * scaling.outputStd[static_cast<std::size_t>(k)] + scaling.outputMean[static_cast<std::size_t>(k)];
+                const double predicted = y(r, k);
                 const double actual = t.increments(r, k);
                 residual[static_cast<std::size_t>(k)] += (actual - predicted) * (actual - predicted);
                 total[static_cast<std::size_t>(k)] += (actual - mean[static_cast<std::size_t>(k)]) * (actual - mean[static_cast<std::size_t>(k)]);

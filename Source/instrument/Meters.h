@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 
+#include "control/EpisodeRecord.h"
 #include "diagnostics/Regime.h"
 #include "util/SpscQueue.h"
 
@@ -53,6 +54,7 @@ struct StepReport {
     double strokePosition = 0.0;  // at the start of the step
     int direction = 1;
     double cepstralPeakProminence = 0.0;  // of the whole output, latest frame
+    ControlStepRecord step;       // the bowing loop's own record of the step (an episode's, on this string)
 };
 
 using StepReportQueue = SpscQueue<StepReport, 4096>;

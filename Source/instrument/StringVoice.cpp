@@ -5,15 +5,11 @@
 #include <limits>
 #include <numbers>
 
-#include "control/ControlStep.h"
-#include "diagnostics/StickSlipAnalysis.h"
 #include "instrument/AttackMapping.h"
 
 namespace arco {
 
 namespace {
-
-double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
 
 // Below this bridge force, held for kQuietSeconds of a lifted bow, the string is at rest: it is set
 // to exact zero (so a long ring-down never reaches subnormal numbers) and no longer simulated.
@@ -27,30 +23,32 @@ constexpr double kMinReversalSeconds = 0.01;
 
 } // namespace
 
-void StringVoice::prepare(int stringIndex, double hostRate, const StringControllers& controllers, StepReportQueue* reports)
+void StringVoice::prepare(int stringIndex, double hostRate, const StringControllers& controllers, StepReportQueue* reports,
+                          const VoiceBowing& bowing)
 {
     index_ = stringIndex;
     open_ = &kOpenStrings[static_cast<std::size_t>(stringIndex)];
     hostRate_ = hostRate;
     controllers_ = controllers;
     reports_ = reports;
+    bowing_ = bowing;
     BowedStringSetup setup;
     setup.geometry.string = *open_;
     setup.geometry.beta = controls_.beta;
-    string_ = BowedString(setup);
-    openRate_ = string_.sampleRate();
-    box_ = commandBoxFor(*open_, settings_.box);
-    const double maxStep = std::ceil(settings_.stepSeconds * openRate_ * kMaxPitchRatio) + 2.0;
-    const auto maxAnalysed = static_cast<std::size_t>(std::ceil(settings_.analysisFraction * maxStep)) + 2;
-    velocity_.assign(maxAnalysed, 0.0);
-    displacement_.assign(maxAnalysed, 0.0);
+    BowingLoopOptions options = BowingLoopOptions::instrument(kMaxPitchRatio);
+    options.commands = bowing.commands;
+    options.upBows = bowing.upBows;
+    loop_ = BowingLoop(setup, ControlSettings{}, options);
+    openRate_ = loop_.string().sampleRate();
     resampler_.prepare(&StringVoice::pullSample, this);
+    applyControls();
     reset();
 }
 
 void StringVoice::reset()
 {
-    string_.reset();
+    loop_.string().reset();
+    loop_.placeBow(0.0, 1);
     resampler_.reset();
     gesture_ = Gesture::Idle;
     reversing_ = false;
@@ -58,18 +56,29 @@ void StringVoice::reset()
     note_ = -1;
     midiNote_ = -1;
     pitchOffset_ = 0.0;
-    direction_ = 1;
-    stroke_ = {};
     contactForce_ = bowSpeed_ = 0.0;
     silent_ = true;
     quietPeak_ = 0.0;
     quietSamples_ = 0;
-    sampleInStep_ = 0;
     const std::uint32_t resets = meter_.resets, nonFinite = meter_.nonFiniteCommands;
     meter_ = {};
     meter_.resets = resets;
     meter_.nonFiniteCommands = nonFinite;
     updatePitch();
+}
+
+void StringVoice::setControls(const VoiceControls& controls)
+{
+    controls_ = controls;
+    applyControls();
+}
+
+void StringVoice::applyControls()
+{
+    loop_.setController(controller());
+    loop_.setAlphaTip(controls_.alphaTip);
+    loop_.setDynamic(controls_.dynamic);
+    loop_.setPlayerCommands({controls_.manualFrogForce, controls_.manualBowSpeed}, controls_.controllerAmount);
 }
 
 bool StringVoice::holds(int note) const
@@ -89,7 +98,7 @@ void StringVoice::noteOn(int note, double velocity, const VoiceControls& control
 {
     if (note < open_->midiNote || note > open_->midiNote + kMaxSemitones)
         return;
-    controls_ = controls;
+    setControls(controls);
     // Remove the note if it is already held, then put it on top.
     auto* end = std::remove(held_.begin(), held_.begin() + heldCount_, note);
     heldCount_ = static_cast<int>(end - held_.begin());
@@ -142,7 +151,8 @@ void StringVoice::setPitchOffset(double semitones)
 void StringVoice::updatePitch()
 {
     const double semitones = (note_ < 0 ? 0.0 : note_) + pitchOffset_;
-    pitchRatio_ = clamp(std::exp2(semitones / 12.0), 1.0 / kMaxPitchRatio, kMaxPitchRatio);
+    pitchRatio_ = std::clamp(std::exp2(semitones / 12.0), 1.0 / kMaxPitchRatio, kMaxPitchRatio);
+    loop_.setPitchRatio(pitchRatio_);
     resampler_.setRatio(hostRate_ / (openRate_ * pitchRatio_));
     meter_.pitchHz = open_ ? open_->f0 * pitchRatio_ : 0.0;
 }
@@ -162,73 +172,31 @@ BowController* StringVoice::controller() const
     return nullptr;
 }
 
-double StringVoice::physicalFrogForce() const
-{
-    // The frog force a player would feel: what makes the present contact force at the true s.
-    const double ramp = static_cast<double>(sampleInStep_) / samplesPerStep_;
-    const double command = rampFrom_.frogForce + (rampTo_.frogForce - rampFrom_.frogForce) * ramp;
-    return command * transmissionAt(progress()) / transmissionAt(stroke_.position);
-}
-
-double StringVoice::transmissionAt(double position) const { return 1.0 - (1.0 - controls_.alphaTip) * position; }
-
-void StringVoice::turnController()
-{
-    // Keep the contact force continuous through the change of frame, and start the controller on
-    // a fresh stroke from its frog.
-    const double before = transmissionAt(progress());
-    direction_ = -reversalDirection_;
-    const double scale = before / transmissionAt(progress());
-    learned_.frogForce = clamp(learned_.frogForce * scale, box_.frogForceMin, box_.frogForceMax);
-    rampFrom_.frogForce *= scale;
-    rampTo_.frogForce *= scale;
-    if (BowController* c = controller())
-        c->reset();
-}
-
-BowCommands StringVoice::appliedTarget() const
-{
-    // The manual commands are the player's, not bound by the controllers' box (a bow lighter than
-    // the box allows is a sound of its own), and the frog force acts at the true bow position:
-    // expressed in the controller's frame so that the contact force is alpha(s) F_manual.
-    const BowCommands manual{controls_.manualFrogForce * transmissionAt(stroke_.position) / transmissionAt(progress()),
-                             controls_.manualBowSpeed};
-    if (controls_.controller == ControllerKind::Manual || controller() == nullptr)
-        return manual;
-    const double w = clamp(controls_.controllerAmount, 0.0, 1.0);
-    return {w * learned_.frogForce + (1.0 - w) * manual.frogForce, w * learned_.bowSpeed + (1.0 - w) * manual.bowSpeed};
-}
-
 void StringVoice::startStroke(const VoiceControls& controls, double velocity)
 {
-    controls_ = controls;
-    if (controls_.beta != string_.setup().geometry.beta)
-        string_.moveBow(controls_.beta);
+    setControls(controls);
+    if (controls_.beta != loop_.string().setup().geometry.beta)
+        loop_.string().moveBow(controls_.beta);
     if (controls_.strokeMode == StrokeModeKind::DownBowFromFrog || meter_.controlSteps == 0) {
-        stroke_.position = 0.0;
-        direction_ = 1;
+        loop_.placeBow(0.0, 1);
     } else {
         // Alternate bows, going on from where the bow is; turn at once if too little bow is left.
-        direction_ = -direction_;
-        if (direction_ > 0 && stroke_.position > 0.85)
-            direction_ = -1;
-        if (direction_ < 0 && stroke_.position < 0.15)
-            direction_ = 1;
+        const double s = loop_.stroke().position;
+        int direction = -loop_.direction();
+        if (direction > 0 && s > 0.85)
+            direction = -1;
+        if (direction < 0 && s < 0.15)
+            direction = 1;
+        loop_.placeBow(s, direction);
     }
-    stroke_.alphaTip = controls_.alphaTip;
-    stroke_.bowLength = settings_.bowLength;
     const Attack attack = attackFor(velocity, *open_, pitchRatio_);
-    learned_ = {clamp(attack.contactForce / transmissionAt(progress()), box_.frogForceMin, box_.frogForceMax),
-                clamp(settings_.amplitudeReferenceSpeed, box_.bowSpeedMin, box_.bowSpeedMax)};
-    if (BowController* c = controller())
-        c->reset();
-    rampFrom_ = rampTo_ = appliedTarget();
+    loop_.startStroke({loop_.frogForceFor(attack.contactForce), loop_.settings().amplitudeReferenceSpeed}, controller(),
+                      /*resetString=*/false);
     // On the Guettler band for the force; but a very light bow (manual, far below the box) would
     // take seconds to get going at that rate, so the bow always reaches its speed within 100 ms.
-    const double speed = controls_.dynamic * rampTo_.bowSpeed;
-    acceleration_ = std::max(bandAcceleration(controls_.dynamic * transmissionAt(progress()) * rampTo_.frogForce, *open_, pitchRatio_),
-                             speed / kLongestAttackSeconds);
-    gesture_ = Gesture::Attack;
+    const BowAtContact commanded = loop_.bow();
+    acceleration_ = std::max(bandAcceleration(commanded.force, *open_, pitchRatio_), commanded.speed / kLongestAttackSeconds);
+    gesture_ = bowing_.attackRamp ? Gesture::Attack : Gesture::Sustain;
     gestureTime_ = 0.0;
     reversing_ = false;
     silent_ = false;
@@ -240,29 +208,17 @@ void StringVoice::startStroke(const VoiceControls& controls, double velocity)
 
 void StringVoice::startStep()
 {
-    if (controls_.rosin != string_.solver().friction().scale())
-        string_.setFrictionScale(controls_.rosin);
-    stepRate_ = openRate_ * pitchRatio_;
-    samplesPerStep_ = std::max(2, static_cast<int>(std::lround(settings_.stepSeconds * stepRate_)));
-    analysedSamples_ = std::clamp(static_cast<int>(std::lround(settings_.analysisFraction * samplesPerStep_)), 2,
-                                  std::min(samplesPerStep_, static_cast<int>(velocity_.size())));
-    sampleInStep_ = 0;
-    stepStartPosition_ = stroke_.position;
-    stepStartProgress_ = progress();
-    stepSawReversal_ = reversing_;
+    if (controls_.rosin != loop_.string().solver().friction().scale())
+        loop_.string().setFrictionScale(controls_.rosin);
+    if (reversing_)
+        loop_.markUnsteady();  // a step with a bow change in it is not the stroke the controller learned
 }
 
-float StringVoice::nextSample()
+// The bow's life on the string this sample: what the player makes of the loop's commands.
+StringVoice::BowMotion StringVoice::playGesture(const BowAtContact& commanded)
 {
-    if (gesture_ == Gesture::Idle && silent_)
-        return 0.0f;
-    const double dt = 1.0 / (openRate_ * pitchRatio_);  // s of sounding time per string sample
-    stroke_.alphaTip = controls_.alphaTip;
-
-    const double ramp = static_cast<double>(sampleInStep_) / samplesPerStep_;
-    const double frogForce = rampFrom_.frogForce + (rampTo_.frogForce - rampFrom_.frogForce) * ramp;
-    double speed = controls_.dynamic * (rampFrom_.bowSpeed + (rampTo_.bowSpeed - rampFrom_.bowSpeed) * ramp);
-    double force = controls_.dynamic * transmissionAt(progress()) * frogForce;
+    const double dt = loop_.secondsPerSample();
+    double force = commanded.force, speed = commanded.speed;
     switch (gesture_) {
     case Gesture::Idle:
         force = speed = 0.0;
@@ -288,117 +244,103 @@ float StringVoice::nextSample()
         break;
     }
 
-    double velocity = direction_ * speed;
+    double velocity = loop_.direction() * speed;
     if (reversing_) {
         // The bow slows down, passes through zero and speeds up the other way, half a cosine.
         reversalTime_ += dt;
         const double x = reversalTime_ / reversalLength_;
-        if (x >= 0.5 && direction_ == reversalDirection_)
-            turnController();
+        if (x >= 0.5 && loop_.direction() == reversalDirection_)
+            loop_.changeDirection(-reversalDirection_);
         if (x >= 1.0)
             reversing_ = false;
         else
             velocity = reversalDirection_ * std::cos(std::numbers::pi * x) * speed;
-        stepSawReversal_ = true;
+        loop_.markUnsteady();
     }
+    if (gesture_ == Gesture::Lift)
+        loop_.markUnsteady();  // a lifting bow needs no command
     contactForce_ = force;
     bowSpeed_ = velocity;
+    return {force, velocity};
+}
 
-    const StringSample out = string_.step(force, velocity);
-    if (!std::isfinite(out.bridgeForce) || !std::isfinite(out.relativeVelocity)) [[unlikely]] {
-        string_.reset();
-        ++meter_.resets;
-        return 0.0f;
-    }
-
-    stroke_.position = clamp(stroke_.position + velocity * dt / stroke_.bowLength, 0.0, 1.0);
+// A bow change begins when a held bow reaches the tip or the frog.
+void StringVoice::changeBowAtStrokeEnd(double speed)
+{
     const bool held = gesture_ == Gesture::Attack || gesture_ == Gesture::Sustain;
-    if (held && !reversing_) {
-        const bool atTip = direction_ > 0 && stroke_.position >= settings_.strokeEnd;
-        const bool atFrog = direction_ < 0 && stroke_.position <= 1.0 - settings_.strokeEnd;
-        if (atTip || atFrog) {
-            reversing_ = true;
-            reversalDirection_ = direction_;
-            reversalTime_ = 0.0;
-            reversalLength_ = std::max(kMinReversalSeconds, 2.0 * speed / acceleration_);
-            stepSawReversal_ = true;
-        }
+    if (!held || reversing_)
+        return;
+    const double s = loop_.stroke().position, end = loop_.settings().strokeEnd;
+    const int direction = loop_.direction();
+    if ((direction > 0 && s >= end) || (direction < 0 && s <= 1.0 - end)) {
+        reversing_ = true;
+        reversalDirection_ = direction;
+        reversalTime_ = 0.0;
+        reversalLength_ = std::max(kMinReversalSeconds, 2.0 * speed / acceleration_);
+        loop_.markUnsteady();
     }
+}
 
-    if (gesture_ != Gesture::Idle) {
-        const int analysed = sampleInStep_ - (samplesPerStep_ - analysedSamples_);
-        if (analysed >= 0) {
-            velocity_[static_cast<std::size_t>(analysed)] = out.relativeVelocity;
-            displacement_[static_cast<std::size_t>(analysed)] = out.bowDisplacement;
-        }
-        if (++sampleInStep_ >= samplesPerStep_)
-            finishStep();
-    } else {
-        const double magnitude = std::fabs(out.bridgeForce);
-        quietPeak_ = magnitude > quietPeak_ ? magnitude : quietPeak_;
-        if (++quietSamples_ >= static_cast<int>(kQuietSeconds * openRate_ * pitchRatio_)) {
-            if (quietPeak_ < kQuietForce) {
-                string_.reset();
-                silent_ = true;
-                meter_.sounding = false;
-            }
-            quietPeak_ = 0.0;
-            quietSamples_ = 0;
-        }
-    }
+float StringVoice::nextSample()
+{
+    if (gesture_ == Gesture::Idle && silent_)
+        return 0.0f;
+    const BowMotion bow = playGesture(loop_.bow());
+    const StringSample out = loop_.play(bow.force, bow.velocity);
+    if (!std::isfinite(out.bridgeForce) || !std::isfinite(out.relativeVelocity)) [[unlikely]]
+        return recoverFromBlowUp();
+    changeBowAtStrokeEnd(std::fabs(bow.velocity));
+    if (gesture_ == Gesture::Idle)
+        watchRingDown(out.bridgeForce);
+    else if (loop_.analyse(out))
+        reportStep();
     return static_cast<float>(out.bridgeForce);
 }
 
-void StringVoice::finishStep()
+float StringVoice::recoverFromBlowUp()
 {
-    const double pitch = stepRate_ / openRate_;
-    StickSlipInput input;
-    input.relativeVelocity = {velocity_.data(), static_cast<std::size_t>(analysedSamples_)};
-    input.bowDisplacement = {displacement_.data(), static_cast<std::size_t>(analysedSamples_)};
-    input.sampleRate = stepRate_;
-    input.nominalF0 = open_->f0 * pitch;
-    input.tolerance = settings_.stickTolerance;
-    const StickSlipMetrics m = analyseStickSlip(input);
+    loop_.string().reset();
+    ++meter_.resets;
+    return 0.0f;
+}
 
-    // The same features a string stopped at this pitch would give: the displacement of the open
-    // scheme is the stopped string's times the pitch ratio.
-    const double targetF0 = open_->f0 * pitch;
-    const double beta = string_.setup().geometry.beta;
-    const double targetAmplitude = settings_.amplitudeReferenceSpeed * controls_.dynamic * (1.0 - beta) / targetF0;
-    const BowCommands during = rampTo_;
-    const ControlFeatures z = controlFeatures(m, stepStartProgress_, m.displacementPeakToPeak / pitch, targetF0,
-                                              targetAmplitude, learned_, settings_);
-    // The controller is asked on held, steady strokes only: a step with a bow change in it is not
-    // the stroke it was trained on, and a lifting bow needs no command.
-    BowController* c = controller();
-    const bool consult = c && controls_.controller != ControllerKind::Manual && !stepSawReversal_ &&
-                         (gesture_ == Gesture::Attack || gesture_ == Gesture::Sustain);
-    if (consult) {
-        const ControlContext context{progress(), learned_.frogForce, learned_.bowSpeed, &settings_, box_};
-        bool nonFinite = false;
-        learned_ = applyIncrement(learned_, c->decide(z, context), settings_, box_, nonFinite);
-        meter_.nonFiniteCommands += nonFinite ? 1u : 0u;
+void StringVoice::watchRingDown(double bridgeForce)
+{
+    const double magnitude = std::fabs(bridgeForce);
+    quietPeak_ = magnitude > quietPeak_ ? magnitude : quietPeak_;
+    if (++quietSamples_ >= static_cast<int>(kQuietSeconds * openRate_ * pitchRatio_)) {
+        if (quietPeak_ < kQuietForce) {
+            loop_.string().reset();
+            silent_ = true;
+            meter_.sounding = false;
+        }
+        quietPeak_ = 0.0;
+        quietSamples_ = 0;
     }
-    rampFrom_ = rampTo_;
-    rampTo_ = appliedTarget();
+}
 
+void StringVoice::reportStep()
+{
+    const ControlStepRecord& step = loop_.lastStep();
+    meter_.nonFiniteCommands += step.nonFiniteDecision ? 1u : 0u;
     ++meter_.controlSteps;
-    meter_.stickFraction = m.stickFraction;
-    meter_.regime = m.regime;
-    meter_.slipFrequency = m.slipFrequency;
+    meter_.stickFraction = step.stickFraction;
+    meter_.regime = step.regime;
+    meter_.slipFrequency = step.slipFrequency;
     if (reports_) {
         StepReport r;
         r.time = hostTime_;
         r.string = index_;
         r.note = midiNote_;
-        r.stickFraction = m.stickFraction;
-        r.regime = m.regime;
-        r.slipFrequency = m.slipFrequency;
-        r.frogForce = physicalFrogForce();
-        r.bowSpeed = during.bowSpeed * controls_.dynamic;
-        r.strokePosition = stepStartPosition_;
-        r.direction = direction_;
+        r.stickFraction = step.stickFraction;
+        r.regime = step.regime;
+        r.slipFrequency = step.slipFrequency;
+        r.frogForce = loop_.physicalTargetFrogForce();
+        r.bowSpeed = step.bowSpeed;
+        r.strokePosition = step.strokePosition;
+        r.direction = loop_.direction();
         r.cepstralPeakProminence = outputCpp_;
+        r.step = step;
         if (!reports_->push(r))
             ++droppedReports_;
     }
@@ -412,11 +354,11 @@ void StringVoice::render(float* out, int n)
     } else {
         resampler_.read(out, n);
     }
-    meter_.frogForce = physicalFrogForce();
+    meter_.frogForce = loop_.physicalFrogForce();
     meter_.contactForce = contactForce_;
     meter_.bowSpeed = std::fabs(bowSpeed_);
-    meter_.strokePosition = stroke_.position;
-    meter_.direction = direction_;
+    meter_.strokePosition = loop_.stroke().position;
+    meter_.direction = loop_.direction();
     meter_.bowed = gesture_ != Gesture::Idle;
     meter_.sounding = !silent_;
 }
@@ -425,7 +367,8 @@ void StringVoice::corruptStateForTesting()
 {
     std::array<double, BowedString::kMaxGridPoints> nan{};
     nan.fill(std::numeric_limits<double>::quiet_NaN());
-    string_.setDisplacement(std::span<const double>(nan.data(), string_.displacement().size()));
+    BowedString& string = loop_.string();
+    string.setDisplacement(std::span<const double>(nan.data(), string.displacement().size()));
 }
 
 } // namespace arco

@@ -21,18 +21,20 @@
 // on that down-bow. At each bow change it starts a fresh stroke (its state reset), with its frog
 // force rescaled so that the contact force runs on continuously. The string's motion on an up-bow
 // is the mirror image (phi is odd), so eta, slip frequency and displacement read the same.
+//
+// The control itself (string, stroke, alpha(s), analysis, features, controller, limits) is the
+// one bowing loop of control/BowingLoop, the same code the episodes run; this class is the player
+// around it: the MIDI gesture, the pitch as the string's clock, and the resampler.
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "control/BowController.h"
-#include "control/ControlLoop.h"
+#include "control/BowingLoop.h"
 #include "instrument/Meters.h"
 #include "instrument/Parameters.h"
 #include "instrument/StringResampler.h"
-#include "physics/BowStroke.h"
-#include "physics/BowedString.h"
 #include "util/SpscQueue.h"
 
 namespace arco {
@@ -58,6 +60,17 @@ struct VoiceControls {
     StrokeModeKind strokeMode = StrokeModeKind::DownBowFromFrog;
 };
 
+// How a voice's bowing loop runs, chosen once when it is prepared (docs/architecture.md). The
+// defaults are the instrument's; paper() is the loop of the episodes, so that the instrument plays
+// what the tables measure: commands held for their step and a bow at speed from the first sample.
+struct VoiceBowing {
+    CommandShape commands = CommandShape::RampedPerSample;
+    UpBowFrame upBows = UpBowFrame::Mirrored;
+    bool attackRamp = true;  // false: the bow starts at its commanded speed, as an episode's does
+
+    static VoiceBowing paper() { return {CommandShape::HeldPerStep, UpBowFrame::Mirrored, false}; }
+};
+
 class StringVoice {
 public:
     static constexpr int kMaxHeldNotes = 8;
@@ -70,8 +83,10 @@ public:
     StringVoice(const StringVoice&) = delete;
     StringVoice& operator=(const StringVoice&) = delete;
 
-    // Allocates the analysis buffers and the resampler. Off the audio thread.
-    void prepare(int stringIndex, double hostRate, const StringControllers& controllers, StepReportQueue* reports);
+    // Allocates the bowing loop and the resampler. Message thread (off the audio thread).
+    void prepare(int stringIndex, double hostRate, const StringControllers& controllers, StepReportQueue* reports,
+                 const VoiceBowing& bowing = {});
+    // Audio thread, as are all the methods below unless they say otherwise.
     void reset();
 
     // A note (MIDI number) on this string, at most kMaxSemitones above its open pitch; others are
@@ -84,7 +99,7 @@ public:
 
     // Pitch modulation in semitones (bend, vibrato) on top of the note. Takes effect at once.
     void setPitchOffset(double semitones);
-    void setControls(const VoiceControls& controls) { controls_ = controls; }
+    void setControls(const VoiceControls& controls);
     // Host time of the samples being rendered, for the step reports.
     void setHostTime(double seconds) { hostTime_ = seconds; }
     void setOutputCepstrum(double cpp) { outputCpp_ = cpp; }
@@ -93,7 +108,8 @@ public:
     void render(float* out, int n);
 
     const StringMeter& meter() const { return meter_; }
-    std::span<const double> displacement() const { return string_.displacement(); }
+    // Any thread that owns the voice while it is not rendering (diagnostics and tests).
+    std::span<const double> displacement() const { return loop_.string().displacement(); }
     // Fault injection for tests: the string's state becomes NaN, as a numerical blow-up would
     // leave it. The next sample must reset the string and count it.
     void corruptStateForTesting();
@@ -104,19 +120,22 @@ public:
 
 private:
     enum class Gesture : std::uint8_t { Idle, Attack, Sustain, Lift };
+    struct BowMotion {
+        double force;     // N at the contact
+        double velocity;  // m/s, signed
+    };
 
     static float pullSample(void* self) { return static_cast<StringVoice*>(self)->nextSample(); }
     float nextSample();
+    BowMotion playGesture(const BowAtContact& commanded);
+    void changeBowAtStrokeEnd(double speed);
+    void watchRingDown(double bridgeForce);
+    float recoverFromBlowUp();
+    void reportStep();
     void startStroke(const VoiceControls& controls, double velocity);
     void startStep();
-    void finishStep();
+    void applyControls();
     BowController* controller() const;
-    // Where the controller thinks the bow is: s on a down-bow, 1 - s on an up-bow (see below).
-    double progress() const { return direction_ > 0 ? stroke_.position : 1.0 - stroke_.position; }
-    double transmissionAt(double position) const;
-    double physicalFrogForce() const;
-    void turnController();
-    BowCommands appliedTarget() const;
     void updatePitch();
     void setNote(int midiNote);
 
@@ -127,11 +146,9 @@ private:
     double openRate_ = 48000.0;
     StringControllers controllers_;
     StepReportQueue* reports_ = nullptr;
-    ControlSettings settings_;
-    CommandBox box_;
-    BowedString string_;
+    VoiceBowing bowing_;
+    BowingLoop loop_;
     StringResampler resampler_;
-    std::vector<double> velocity_, displacement_;  // the analysed part of a step, sized for the highest pitch
 
     // Pitch
     int note_ = -1;          // semitones above the open string
@@ -151,18 +168,7 @@ private:
     bool reversing_ = false;
     int reversalDirection_ = 1;    // the direction the bow had when the change began
     double reversalTime_ = 0.0, reversalLength_ = 0.0;
-    int direction_ = 1;
-    BowStroke stroke_;
-    BowCommands learned_;          // the controller's own commands
-    BowCommands rampFrom_, rampTo_;  // applied commands ramped over the current step
     double contactForce_ = 0.0, bowSpeed_ = 0.0;  // at the contact this sample (speed signed)
-
-    // Control step
-    int samplesPerStep_ = 1, analysedSamples_ = 1, sampleInStep_ = 0;
-    double stepRate_ = 48000.0;    // string rate at the step's start
-    double stepStartPosition_ = 0.0, stepStartProgress_ = 0.0;
-    bool stepSawReversal_ = false;
-    bool stepControlled_ = false;  // the controller is consulted at the end of this step
 
     // Ring-down
     bool silent_ = true;

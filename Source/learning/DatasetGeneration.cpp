@@ -11,6 +11,7 @@
 
 #include "simulation/Parallel.h"
 #include "control/ControlLoop.h"
+#include "physics/BowStroke.h"
 #include "control/MapFile.h"
 #include "control/MapLookupController.h"
 
@@ -30,9 +31,7 @@ Rng trajectoryRng(std::uint64_t seed, std::size_t index)
     return Rng(stream.next());
 }
 
-double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
-
-double transmission(const ControlSettings& c, double s) { return 1.0 - (1.0 - c.alphaTip) * s; }
+double transmission(const ControlSettings& c, double s) { return BowStroke::transmission(c.alphaTip, s); }
 
 // The map cell nearest a contact force and bow speed (outside the grid: the edge cell).
 const MapCell& nearestCell(const PlayabilityMap& map, double contactForce, double bowSpeed)
@@ -40,7 +39,7 @@ const MapCell& nearestCell(const PlayabilityMap& map, double contactForce, doubl
     auto nearestIndex = [](double x, double lo, double hi, int n) {
         if (n <= 1 || !(hi > lo))
             return 0;
-        return static_cast<int>(clamp(std::round((x - lo) / (hi - lo) * (n - 1)), 0.0, n - 1.0));
+        return static_cast<int>(std::clamp(std::round((x - lo) / (hi - lo) * (n - 1)), 0.0, n - 1.0));
     };
     const MapGrid& g = map.grid;
     return map.at(nearestIndex(contactForce, g.forceMin, g.forceMax, g.forces),
@@ -105,11 +104,12 @@ public:
 
     ControlIncrement decide(const ControlFeatures& features, const ControlContext& context) override
     {
+        // The label is what the loop will make of the teacher's answer: a non-finite one held,
+        // the rest rate-limited.
         ControlIncrement label = teacher_.decide(features, context);
-        label.frogForce = clamp(std::isfinite(label.frogForce) ? label.frogForce : 0.0, -control_.maxFrogForceStep,
-                                control_.maxFrogForceStep);
-        label.bowSpeed = clamp(std::isfinite(label.bowSpeed) ? label.bowSpeed : 0.0, -control_.maxBowSpeedStep,
-                               control_.maxBowSpeedStep);
+        if (!std::isfinite(label.frogForce) || !std::isfinite(label.bowSpeed))
+            label = {};
+        label = limitRate(label, control_);
         if (row_ < out_.features.rows()) {
             for (int k = 0; k < kFeatureCount; ++k)
                 out_.features(row_, k) = features[static_cast<std::size_t>(k)];

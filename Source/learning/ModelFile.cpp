@@ -112,8 +112,9 @@ std::string formatModel(const SequenceModel& model, const ModelScaling& s, const
     j["parameter_count"] = model.parameterCount();
     j["inputs"] = kInputNames;
     j["outputs"] = kOutputNames;
-    j["normalisation"] = {{"input_mean", s.inputMean}, {"input_std", s.inputStd},
-                          {"output_mean", s.outputMean}, {"output_std", s.outputStd}};
+    auto values = [](const Eigen::RowVectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+    j["normalisation"] = {{"input_mean", values(s.inputs.mean())}, {"input_std", values(s.inputs.stdDev())},
+                          {"output_mean", values(s.outputs.mean())}, {"output_std", values(s.outputs.stdDev())}};
     json blocks = json::array();
     for (const ParameterBlock& b : model.blocks()) {
         std::vector<double> values(model.parameters().data() + b.offset,
@@ -160,10 +161,11 @@ LoadedModel parseModel(const std::string& text, const std::string& source)
 
     const JsonField norm = root.member("normalisation");
     norm.requireKeys({"input_mean", "input_std", "output_mean", "output_std"});
-    loaded.scaling.inputMean = numbers<kModelInputs>(norm.member("input_mean"), -kMaxMean, kMaxMean);
-    loaded.scaling.inputStd = numbers<kModelInputs>(norm.member("input_std"), kMinStd, kMaxStd);
-    loaded.scaling.outputMean = numbers<kModelOutputs>(norm.member("output_mean"), -kMaxMean, kMaxMean);
-    loaded.scaling.outputStd = numbers<kModelOutputs>(norm.member("output_std"), kMinStd, kMaxStd);
+    auto row = [](const auto& values) { return Eigen::RowVectorXd(Eigen::Map<const Eigen::RowVectorXd>(values.data(), static_cast<Eigen::Index>(values.size()))); };
+    loaded.scaling.inputs = Normalizer(row(numbers<kModelInputs>(norm.member("input_mean"), -kMaxMean, kMaxMean)),
+                                       row(numbers<kModelInputs>(norm.member("input_std"), kMinStd, kMaxStd)));
+    loaded.scaling.outputs = Normalizer(row(numbers<kModelOutputs>(norm.member("output_mean"), -kMaxMean, kMaxMean)),
+                                        row(numbers<kModelOutputs>(norm.member("output_std"), kMinStd, kMaxStd)));
     readBlocks(root.member("blocks"), model);
     loaded.provenance = readProvenance(root.member("training"));
 

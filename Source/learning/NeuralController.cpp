@@ -1,6 +1,5 @@
 #include "learning/NeuralController.h"
 
-#include <cmath>
 #include <stdexcept>
 
 namespace arco {
@@ -10,23 +9,21 @@ NeuralController::NeuralController(std::unique_ptr<SequenceModel> model, const M
 {
     if (!model_)
         throw std::invalid_argument("NeuralController needs a model");
-    for (double s : scaling_.inputStd)
-        if (!(s > 0.0) || !std::isfinite(s))
-            throw std::invalid_argument("input scaling must be positive and finite");
-    for (double s : scaling_.outputStd)
-        if (!(s > 0.0) || !std::isfinite(s))
-            throw std::invalid_argument("output scaling must be positive and finite");
+    // The normalisers themselves require a positive, finite spread.
+    if (scaling_.inputs.columns() != kModelInputs || scaling_.outputs.columns() != kModelOutputs)
+        throw std::invalid_argument("model scaling needs a 7-column input and a 2-column output normaliser");
     model_->resetState();
 }
 
 ControlIncrement NeuralController::decide(const ControlFeatures& features, const ControlContext&)
 {
+    static_assert(kFeatureCount == kModelInputs);
     double in[kModelInputs];
-    for (int k = 0; k < kModelInputs; ++k)
-        in[k] = (features[static_cast<std::size_t>(k)] - scaling_.inputMean[k]) / scaling_.inputStd[k];
+    scaling_.inputs.apply(features.data(), in);
     double out[kModelOutputs];
     model_->step(in, out);
-    return {out[0] * scaling_.outputStd[0] + scaling_.outputMean[0], out[1] * scaling_.outputStd[1] + scaling_.outputMean[1]};
+    scaling_.outputs.invert(out, out);
+    return {out[0], out[1]};
 }
 
 } // namespace arco

@@ -1,19 +1,20 @@
 #pragma once
 // A trained network as a bow controller: z-score the features, step the model (carrying its state
-// across control steps), undo the output scaling. Fixed-size storage and no allocation in decide():
-// safe inside the plugin's audio callback. The model is reset at the start of every stroke.
+// across control steps), undo the output scaling. No allocation in decide(): safe inside the
+// plugin's audio callback. The model is reset at the start of every stroke.
 
-#include <array>
 #include <memory>
 
 #include "control/BowController.h"
+#include "learning/Normalizer.h"
 #include "learning/SequenceModel.h"
 
 namespace arco {
 
+// The z-scoring a model was trained with: the training split's normalisers of its 7 inputs and
+// 2 outputs (learning/Normalizer, the one normalisation).
 struct ModelScaling {
-    std::array<double, kModelInputs> inputMean{}, inputStd{};
-    std::array<double, kModelOutputs> outputMean{}, outputStd{};
+    Normalizer inputs, outputs;
 };
 
 class NeuralController final : public BowController {

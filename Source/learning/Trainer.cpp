@@ -299,15 +299,7 @@ ModelScaling modelScaling(const Normalizer& inputs, const Normalizer& outputs)
 {
     if (inputs.columns() != kModelInputs || outputs.columns() != kModelOutputs)
         throw std::invalid_argument("model scaling needs a 7-column input and a 2-column output normalizer");
-    ModelScaling s;
-    for (int k = 0; k < kModelInputs; ++k) {
-        s.inputMean[static_cast<std::size_t>(k)] = inputs.mean()[k];
-        s.inputStd[static_cast<std::size_t>(k)] = inputs.stdDev()[k];
-    }
-    for (int k = 0; k < kModelOutputs; ++k) {
-        s.outputMean[static_cast<std::size_t>(k)] = outputs.mean()[k];
-        s.outputStd[static_cast<std::size_t>(k)] = outputs.stdDev()[k];
-    }
+    ModelScaling s{inputs, outputs};
     return s;
 }
 
