@@ -26,7 +26,7 @@ std::vector<float> renderHosted(juce::AudioPluginInstance& plugin, double rate, 
                                 const std::vector<TimedMidi>& events, std::vector<float>* right = nullptr,
                                 AudioCheck* check = nullptr);
 
-// The same through `arco render`'s renderer (arco::cli::renderTimeline over arco::Instrument), the
+// The same through `arco render`'s player (arco::renderTimeline over arco::Instrument), the
 // MIDI bytes turned into events by arco::eventFromMidi.
 std::vector<float> renderDirect(double rate, int block, double seconds, const std::vector<TimedMidi>& events,
                                 const Preset* preset = nullptr);

@@ -12,9 +12,8 @@
 #include <thread>
 
 #include "HostSupport.h"
-#include "render/OfflineRender.h"
-#include "render/Timeline.h"
 #include "instrument/Instrument.h"
+#include "instrument/TimelinePlayer.h"
 #include "instrument/Parameters.h"
 
 using namespace arco;
@@ -88,21 +87,21 @@ std::vector<float> renderDirect(double rate, int block, double seconds, const st
         applyPreset(instrument, *preset);
     instrument.prepare(rate, block);
     const auto total = static_cast<std::int64_t>(std::lround(seconds * rate));
-    cli::Timeline timeline;
+    Timeline timeline;
     for (const TimedMidi& e : events) {
         const juce::uint8* d = e.message.getRawData();
-        cli::TimedEvent timed;
+        TimedEvent timed;
         timed.sample = std::lround(e.seconds * rate);
         if (eventFromMidi(d[0], e.message.getRawDataSize() > 1 ? d[1] : 0, e.message.getRawDataSize() > 2 ? d[2] : 0, 0,
                           timed.event))
             timeline.events.push_back(timed);
     }
     timeline.endSample = total;
-    cli::RenderSettings settings;
+    RenderSettings settings;
     settings.blockSize = block;
     settings.tailSeconds = 0.0;
-    cli::MemorySink sink;
-    cli::renderTimeline(instrument, timeline, settings, sink);
+    MemorySink sink;
+    renderTimeline(instrument, timeline, settings, sink);
     sink.mix.resize(static_cast<std::size_t>(total));
     return sink.mix;
 }

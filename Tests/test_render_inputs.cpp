@@ -65,7 +65,7 @@ TEST_CASE("MIDI reader: tracks merged in time order through the tempo map, runni
         runningStatusOff |= m.status == 0x90 && m.data1 == 62 && m.data2 == 0 && m.tick == 1824;
     CHECK(runningStatusOff);
 
-    const Timeline t = timelineFromMidi(f, 48000.0);
+    const cli::Timeline t = timelineFromMidi(f, 48000.0);
     CHECK(t.endSample == 4 * 48000);
     int noteOns = 0, noteOffs = 0, bends = 0, ccs = 0;
     for (const TimedEvent& e : t.events) {
@@ -228,7 +228,7 @@ TEST_CASE("Score: notes, controls, bends, ramps and parameter changes at seconds
         "end": 5})",
                                "s.json");
     CHECK(s.title == "t");
-    const Timeline t = timelineFromScore(s, 48000.0);
+    const cli::Timeline t = timelineFromScore(s, 48000.0);
     CHECK(t.endSample == 5 * 48000);
     std::vector<TimedEvent> notes, ccs;
     for (const TimedEvent& e : t.events) {
@@ -263,7 +263,7 @@ TEST_CASE("Score: at the same sample, note-offs come before note-ons", "[render]
 {
     const Score s = parseScore(R"({"format": "arco-score", "version": 1, "notes": [
         {"time": 1, "duration": 1, "note": 69}, {"time": 0, "duration": 1, "note": 62}]})", "s.json");
-    const Timeline t = timelineFromScore(s, 44100.0);
+    const cli::Timeline t = timelineFromScore(s, 44100.0);
     REQUIRE(t.events.size() == 4);
     CHECK(t.events[1].sample == 44100);
     CHECK(t.events[1].event.type == EventType::NoteOff);

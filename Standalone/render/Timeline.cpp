@@ -24,18 +24,4 @@ Timeline timelineFromMidi(const MidiFile& file, double sampleRate)
     return t;
 }
 
-void eventsInBlock(const Timeline& timeline, std::size_t& cursor, std::int64_t from, int count,
-                   std::vector<InstrumentEvent>& out)
-{
-    out.clear();
-    const std::int64_t to = from + count;
-    while (cursor < timeline.events.size() && timeline.events[cursor].sample < to) {
-        InstrumentEvent e = timeline.events[cursor].event;
-        // An event before the block (never, for a sorted timeline that is walked from 0) plays at its start.
-        e.offset = static_cast<int>(std::max<std::int64_t>(0, timeline.events[cursor].sample - from));
-        out.push_back(e);
-        ++cursor;
-    }
-}
-
 } // namespace arco::cli

@@ -1,0 +1,77 @@
+#pragma once
+// The timed-event player: instrument events at host sample times, and the block-by-block render
+// of them through the instrument exactly as a host would play them. Events are handed to process()
+// at their sample offsets inside each block, so the output does not depend on the block size.
+// `arco render`, `arco bench` and the plugin's host tests all play through this one player.
+//
+// Threads: the caller's, which owns the instrument for the whole render (it is offline: it
+// allocates the render's buffers and the report list).
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "instrument/Instrument.h"
+#include "instrument/InstrumentEvent.h"
+
+namespace arco {
+
+struct TimedEvent {
+    std::int64_t sample = 0;  // host sample from the start of the render
+    InstrumentEvent event;    // its offset is filled in per block
+};
+
+// Events at the same sample keep their order (the file's, or the score's rule).
+struct Timeline {
+    std::vector<TimedEvent> events;  // sorted by sample, stable
+    std::int64_t endSample = 0;      // where the input ends (its last event, or a later declared end)
+};
+
+// The events of a timeline in [from, from + count), with offsets relative to `from`, appended to
+// `out` (which is cleared first). `cursor` is the index of the first event not yet handed out;
+// it advances. Does not allocate when `out` has the capacity.
+void eventsInBlock(const Timeline& timeline, std::size_t& cursor, std::int64_t from, int count,
+                   std::vector<InstrumentEvent>& out);
+
+struct RenderSettings {
+    int blockSize = 512;
+    double tailSeconds = 1.5;  // rendered after the timeline's end
+    bool stems = false;        // ask the instrument for each string's signal too
+};
+
+class RenderSink {
+public:
+    virtual ~RenderSink() = default;
+    // `stems` is empty unless RenderSettings::stems; otherwise four pointers (G, D, A, E).
+    virtual void block(const float* mix, std::span<const float* const> stems, int count) = 0;
+};
+
+struct RenderStats {
+    std::int64_t samples = 0;
+    double sampleRate = 0.0;
+    double peak = 0.0;
+    std::uint64_t nonFiniteSamples = 0;
+    std::uint32_t droppedStepReports = 0;
+    std::vector<StepReport> steps;  // in the order the instrument reported them
+    double wallSeconds = 0.0;
+};
+
+// The instrument must be prepared (at its sample rate, for settings.blockSize) and at rest.
+// `progress` is called after each block with the samples done so far, when given.
+RenderStats renderTimeline(Instrument& instrument, const Timeline& timeline, const RenderSettings& settings,
+                           RenderSink& sink, const std::function<void(std::int64_t done, std::int64_t total)>& progress = {});
+
+// Samples the render of `timeline` will have: its end plus the tail.
+std::int64_t renderLength(const Timeline& timeline, double sampleRate, double tailSeconds);
+
+// Keeps everything in memory (tests, benchmarks).
+class MemorySink : public RenderSink {
+public:
+    void block(const float* mix, std::span<const float* const> stems, int count) override;
+    std::vector<float> mix;
+    std::array<std::vector<float>, kStringCount> stems;
+};
+
+} // namespace arco
