@@ -36,9 +36,11 @@ ArcoAudioProcessor::ArcoAudioProcessor()
     : AudioProcessor(BusesProperties().withOutput("Output", juce::AudioChannelSet::stereo(), true)),
       parameters_(*this, nullptr, kStateTag, createParameterLayout())
 {
-    instrument_ = makeInstrument(instrumentError_);
-    if (instrumentError_.isNotEmpty())
-        logError(instrumentError_);
+    juce::String error;
+    instrument_ = makeInstrument(error);
+    setInstrumentError(error);
+    if (error.isNotEmpty())
+        logError(error);
 
     for (const ParameterInfo& row : parameterTable()) {
         const auto i = static_cast<std::size_t>(row.id);
@@ -76,6 +78,22 @@ ArcoAudioProcessor::~ArcoAudioProcessor() = default;
 
 void ArcoAudioProcessor::logError(const juce::String& message) { juce::Logger::writeToLog("Arco: " + message); }
 
+void ArcoAudioProcessor::setInstrumentError(const juce::String& message)
+{
+    instrumentError_ = message;
+    ErrorText& slot = instrumentErrorOut_.writeSlot();
+    slot.utf8.fill('\0');
+    message.copyToUTF8(slot.utf8.data(), slot.utf8.size());
+    instrumentErrorOut_.publish();
+}
+
+juce::String ArcoAudioProcessor::instrumentError() const
+{
+    ErrorText text;
+    instrumentErrorOut_.read(text);
+    return juce::String::fromUTF8(text.utf8.data());
+}
+
 bool ArcoAudioProcessor::isBusesLayoutSupported(const BusesLayout& layouts) const
 {
     if (!layouts.inputBuses.isEmpty() && !layouts.getMainInputChannelSet().isDisabled())
@@ -94,7 +112,7 @@ void ArcoAudioProcessor::prepareToPlay(double sampleRate, int maximumExpectedSam
     try {
         instrument_->prepare(sampleRate, block);
     } catch (const std::exception& e) {
-        instrumentError_ = juce::String("cannot play at this rate: ") + e.what();
+        setInstrumentError(juce::String("cannot play at this rate: ") + e.what());
         logError(instrumentError_);
         return;
     }
@@ -114,7 +132,7 @@ void ArcoAudioProcessor::prepareToPlay(double sampleRate, int maximumExpectedSam
     silentAfterBypass_ = bypass_->load() >= 0.5f;
     resetRequested_ = false;
     if (instrumentError_.startsWith("cannot play"))
-        instrumentError_.clear();
+        setInstrumentError({});
     prepared_ = true;
 }
 

@@ -6,7 +6,12 @@
 //
 // Threads. The audio thread reads parameters through cached atomics, never by name, and never
 // allocates, locks or logs. The editor reads the instrument's meters (a triple buffer) on the message
-// thread only, through readMeters(): the message thread is the buffer's single reader.
+// thread only, through readMeters(): the message thread is the buffer's single reader. Every public
+// method carries a tag, as in instrument/Instrument.h:
+//   [audio]    the host's audio thread; real-time safe;
+//   [message]  the message thread, or the host's set-up thread while no block is processed (JUCE's
+//              hosts call prepareToPlay, releaseResources and the state methods so);
+//   [any]      any thread, at any time.
 
 #include <array>
 #include <atomic>
@@ -19,6 +24,7 @@
 #include "control/PlayabilityMap.h"
 #include "instrument/Instrument.h"
 #include "instrument/Preset.h"
+#include "util/TripleBuffer.h"
 
 namespace arco::plugin {
 
@@ -27,55 +33,58 @@ public:
     ArcoAudioProcessor();
     ~ArcoAudioProcessor() override;
 
-    void prepareToPlay(double sampleRate, int maximumExpectedSamplesPerBlock) override;
-    void releaseResources() override;
+    void prepareToPlay(double sampleRate, int maximumExpectedSamplesPerBlock) override;  // [message]
+    void releaseResources() override;                                                    // [message]
     // The host's "stop every voice" (e.g. when its transport stops): applied at the start of the next
-    // block, on the audio thread, so it never races processBlock.
+    // block, on the audio thread, so it never races processBlock. [any]
     void reset() override { resetRequested_.store(true, std::memory_order_release); }
-    bool isBusesLayoutSupported(const BusesLayout& layouts) const override;
+    bool isBusesLayoutSupported(const BusesLayout& layouts) const override;  // [any]
 
-    void processBlock(juce::AudioBuffer<float>&, juce::MidiBuffer&) override;
-    void processBlockBypassed(juce::AudioBuffer<float>&, juce::MidiBuffer&) override;
+    void processBlock(juce::AudioBuffer<float>&, juce::MidiBuffer&) override;          // [audio]
+    void processBlockBypassed(juce::AudioBuffer<float>&, juce::MidiBuffer&) override;  // [audio]
     using AudioProcessor::processBlock;
     using AudioProcessor::processBlockBypassed;
 
-    juce::AudioProcessorEditor* createEditor() override;
-    bool hasEditor() const override { return true; }
+    juce::AudioProcessorEditor* createEditor() override;  // [message]
+    bool hasEditor() const override { return true; }      // [any]
 
-    const juce::String getName() const override { return "Arco"; }
-    bool acceptsMidi() const override { return true; }
-    bool producesMidi() const override { return false; }
-    bool isMidiEffect() const override { return false; }
-    double getTailLengthSeconds() const override;
-    juce::AudioProcessorParameter* getBypassParameter() const override;
+    const juce::String getName() const override { return "Arco"; }  // [any]
+    bool acceptsMidi() const override { return true; }               // [any]
+    bool producesMidi() const override { return false; }             // [any]
+    bool isMidiEffect() const override { return false; }             // [any]
+    double getTailLengthSeconds() const override;                    // [any]
+    juce::AudioProcessorParameter* getBypassParameter() const override;  // [any]
 
-    int getNumPrograms() override;
-    int getCurrentProgram() override;
-    void setCurrentProgram(int index) override;
-    const juce::String getProgramName(int index) override;
-    void changeProgramName(int, const juce::String&) override {}
+    int getNumPrograms() override;                           // [any] (the presets are fixed at construction)
+    int getCurrentProgram() override;                        // [message]
+    void setCurrentProgram(int index) override;              // [message] (sets parameters; the audio thread follows)
+    const juce::String getProgramName(int index) override;   // [message]
+    void changeProgramName(int, const juce::String&) override {}  // [message]
 
-    void getStateInformation(juce::MemoryBlock& destination) override;
-    void setStateInformation(const void* data, int sizeInBytes) override;
+    void getStateInformation(juce::MemoryBlock& destination) override;     // [message]
+    void setStateInformation(const void* data, int sizeInBytes) override;  // [message]
 
     // For the editor, the tests and the tools.
-    juce::AudioProcessorValueTreeState& parameters() { return parameters_; }
-    // Message thread only (the triple buffer's single reader). Returns true when the value is new.
+    juce::AudioProcessorValueTreeState& parameters() { return parameters_; }  // [any]
+    // The triple buffer's single reader. Returns true when the value is new. [message]
     bool readMeters(InstrumentMeters& out);
-    // The seconds maps of G D A E, for the editor (empty where a map could not be read).
+    // The seconds maps of G D A E, for the editor (empty where a map could not be read). [any]
     const std::array<std::optional<PlayabilityMap>, kStringCount>& maps() const { return maps_; }
-    // Why the last setStateInformation was rejected (empty when it was accepted), and why the
-    // instrument could not be made or prepared (empty when it is running).
+    // Why the last setStateInformation was rejected (empty when it was accepted). [message]
     const juce::String& lastStateError() const { return lastStateError_; }
-    const juce::String& instrumentError() const { return instrumentError_; }
-    bool instrumentReady() const { return instrument_ != nullptr && prepared_; }
-    const std::vector<Preset>& factoryPresets() const { return presets_; }
+    // Why the instrument could not be made or prepared (empty when it is running). prepareToPlay
+    // may run on a host thread other than the editor's, so the text is handed over lock-free
+    // (a triple buffer of plain bytes): one reader thread at a time. [message]
+    juce::String instrumentError() const;
+    bool instrumentReady() const { return instrument_ != nullptr && prepared_; }  // [message]
+    const std::vector<Preset>& factoryPresets() const { return presets_; }      // [any]
 
 private:
     void render(juce::AudioBuffer<float>& buffer, juce::MidiBuffer& midi, bool bypassed);
     void renderInstrument(float* out, int numSamples, const juce::MidiBuffer& midi, int midiOffset);
     void forwardParameters();
     void logError(const juce::String& message);
+    void setInstrumentError(const juce::String& message);
 
     std::unique_ptr<Instrument> instrument_;
     juce::AudioProcessorValueTreeState parameters_;
@@ -96,7 +105,12 @@ private:
     std::array<std::optional<PlayabilityMap>, kStringCount> maps_;
 
     juce::String lastStateError_;
+    // The instrument's error: the writer's own copy, and the copy other threads read.
+    struct ErrorText {
+        std::array<char, 512> utf8{};
+    };
     juce::String instrumentError_;
+    mutable TripleBuffer<ErrorText> instrumentErrorOut_;
 
     JUCE_DECLARE_NON_COPYABLE_WITH_LEAK_DETECTOR(ArcoAudioProcessor)
 };

@@ -3,9 +3,13 @@
 // MIDI events at exact sample offsets, brought to the host's rate, passed through a violin body,
 // with meters. This is everything the plugin, `arco render` and `arco play` share.
 //
-// Threads. The constructor and prepare() allocate and may read files: call them off the audio
-// thread. process(), setParameter() and reset() never allocate, lock, throw or do I/O: they belong
-// to the audio thread. meters() and stepReports() are read from any one other thread.
+// Threads. Every public method carries a tag:
+//   [audio]    the audio thread: never allocates, locks, throws or does I/O;
+//   [message]  off the audio thread (the host's message or set-up thread): may allocate and read
+//              files, and is never called while an [audio] method runs;
+//   [any]      any thread, at any time.
+// The constructor and prepare() allocate and may read files. meters() and stepReports() are read
+// from any one other thread.
 //
 // See docs/instrument.md for the signal flow and every parameter.
 
@@ -30,40 +34,46 @@ class Instrument {
 public:
     // Loads the shipped GRU and MLP controllers and the seconds maps of all four strings. Throws
     // std::runtime_error naming the file when one is missing or malformed.
-    explicit Instrument(const InstrumentSetup& setup = {});
-    ~Instrument();
+    explicit Instrument(const InstrumentSetup& setup = {});  // [message]
+    ~Instrument();                                           // [message]
     Instrument(const Instrument&) = delete;
     Instrument& operator=(const Instrument&) = delete;
 
     // Any host rate in [44100, 192000] Hz and any block size >= 1 (larger blocks are split inside).
     // Allocates everything; all strings at rest, no note. Throws std::invalid_argument for a rate
-    // out of range.
+    // out of range. [message]
     void prepare(double sampleRate, int maxBlockSize);
 
     // Renders numSamples (>= 0, any size) of mono output into `output`, applying `events` (sorted
     // by offset, offsets in [0, numSamples)) at their sample. When `stems` holds four pointers,
     // each string's own contribution (after body and gain) is written there too, so that they
-    // sum to the output. Never allocates, locks or throws.
+    // sum to the output. Never allocates, locks or throws. [audio]
     void process(float* output, int numSamples, std::span<const InstrumentEvent> events,
                  std::span<float* const> stems = {});
 
-    // Sets a parameter now (it ramps over its ramp time). Clamped into range. Audio thread.
+    // Sets a parameter now (it ramps over its ramp time). Clamped into range. [audio]
     void setParameter(ParameterId id, double value);
+    // The value a parameter is ramping to. [audio]
     double parameter(ParameterId id) const;
-    // Every bow lifted at once, every string at rest. Audio thread.
+    // Every bow lifted at once, every string at rest. [audio]
     void reset();
 
+    // The rate of the last prepare(). [any] (set by prepare, which no other call overlaps)
     double sampleRate() const;
     // Output samples by which an event's effect lags its offset: the resamplers' group delay is
-    // inside the signal, and nothing else is added.
+    // inside the signal, and nothing else is added. [any]
     int latencySamples() const { return 0; }
-    // How long the strings can ring after the last note-off: a host may stop processing after this.
+    // How long the strings can ring after the last note-off: a host may stop processing after this. [any]
     double tailSeconds() const;
 
-    // The displacement over a string's grid now, 0..3 = G D A E (diagnostics and tests).
+    // The displacement over a string's grid now, 0..3 = G D A E (diagnostics and tests). [audio],
+    // or [message] while nothing is processing.
     std::span<const double> stringDisplacement(int string) const;
 
+    // The meters, published by process(); read them from any one thread other than the audio
+    // thread. [any]
     TripleBuffer<InstrumentMeters>& meters();
+    // Every control step's report, pushed by process(); pop from any one other thread. [any]
     StepReportQueue& stepReports();
 
 private:
