@@ -19,7 +19,7 @@ import sys
 
 # Documents another branch is writing; a link to one is allowed to dangle until it lands, and is
 # checked like any other once it exists. Remove an entry when its document is merged.
-PENDING = {"docs/architecture.md"}
+PENDING: set[str] = set()
 
 LINK = re.compile(r"!?\[(?:[^\[\]]|\[[^\]]*\])*\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)")
 HEADING = re.compile(r"^(#{1,6})\s+(.*?)\s*#*\s*$")
