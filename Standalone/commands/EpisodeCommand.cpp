@@ -106,17 +106,10 @@ void registerEpisode(CLI::App& app, int& exitCode)
     sub->add_option("--png", o->png, "Plot: stick fraction and regime, commands, slip frequency per control step");
     sub->add_flag("--json", o->json,
                   "Print {steps, helmholtz_percent, mean_stick_fraction, completed, final_s, non_finite_decisions}");
-<<<<<<< HEAD
-    sub->add_option("--step-ms", o->stepMs, "Control step Delta t, ms")->capture_default_str();
-    sub->add_option("--rate-scale", o->rateScale, "Multiplies both rate limits (0.05 N, 0.012 m/s)")->capture_default_str();
-    sub->add_option("--alpha-tip", o->alphaTip, "Transmission factor at the tip")->capture_default_str();
-    sub->add_option("--max-steps", o->maxSteps, "Most control steps in an episode")->capture_default_str();
-=======
-    sub->add_option("--step-ms", o->request.stepMs, "Control interval Delta t, ms")->capture_default_str();
+    sub->add_option("--step-ms", o->request.stepMs, "Control step Delta t, ms")->capture_default_str();
     sub->add_option("--rate-scale", o->request.rateScale, "Multiplies both rate limits (0.05 N, 0.012 m/s)")->capture_default_str();
     sub->add_option("--alpha-tip", o->request.alphaTip, "Transmission factor at the tip")->capture_default_str();
-    sub->add_option("--max-steps", o->request.maxSteps, "Step limit of an episode")->capture_default_str();
->>>>>>> toolkit
+    sub->add_option("--max-steps", o->request.maxSteps, "Most control steps in an episode")->capture_default_str();
     sub->callback([o, &exitCode] { exitCode = runEpisodeCommand(*o); });
 }
 
