@@ -8,6 +8,18 @@
 // ratio between the two, 15 (m/s^2)/N. Harder notes press harder and accelerate faster, as a
 // player's do, and stay on the diagonal.
 //
+// The force range must also lie inside the Helmholtz band of the *steady* stroke that follows,
+// at the stroke's speed (0.30 m/s): an attack that establishes Helmholtz motion at a force the
+// string cannot hold falls into multiple slipping as soon as the bow is up to speed, and the
+// controllers then need 10 or more steps at their rate limit (0.05 N per 35 ms) to press it back.
+// The settled maps (Resources/maps/<S>-periods.csv) put that band at 0.67-1.53 N on A at
+// 0.295 m/s, and at the same range times Z/Z_A on G, D and E (G 1.04-2.27 N, D 0.91-1.78 N,
+// E 0.67-1.28 N): 0.75-1.43 N in A units holds on every string. What an attack from rest can
+// reach is narrower on G: rendered and heard, G3 stays periodic up to 1.75 N (1.1 N in A units)
+// and turns raucous for the whole note from 1.89 N (1.19 in A units) on. So the hard end is 1.1 N.
+// The old one, 2.0 N, was above the band on every string: A4 at velocity 100 and 127 started
+// multiple and took 180-250 ms to settle, G3 was rough (docs/instrument.md, "Clean bowing").
+//
 // Other strings and stopped notes are the same dimensionless system (docs/scaling.md): force
 // scales with the impedance Z and time with the sounding pitch, so the A-string values are
 // carried over by F = F_A Z / Z_A and a = a_A (F / F_A)(f / f_A).
@@ -23,7 +35,7 @@ struct Attack {
 
 inline constexpr double kAttackRatio = 15.0;          // (m/s^2) per N on A, between the paper's 12.7 and 17.0
 inline constexpr double kAttackForceSoft = 0.8;       // N on A at velocity 0
-inline constexpr double kAttackForceHard = 2.0;       // N on A at velocity 1
+inline constexpr double kAttackForceHard = 1.1;       // N on A at velocity 1 (inside the band on every string, above)
 
 // velocity in [0, 1]; pitchRatio = sounding pitch / open-string pitch.
 Attack attackFor(double velocity, const OpenString& string, double pitchRatio);
