@@ -28,6 +28,9 @@ ControllerBank::ControllerBank(const std::filesystem::path& resources, bool load
             mlp_[i] = loadNetwork(name, "mlp", resources);
         }
     }
+    const char settled = kOpenStrings[static_cast<std::size_t>(kSettledLookupString)].name;
+    settledMap_ = loadMap(shippedMapPath(settled, "periods", resources));
+    settledLookup_ = std::make_unique<MapLookupController>(settledMap_);
 }
 
 ControllerBank::~ControllerBank() = default;
@@ -35,6 +38,10 @@ ControllerBank::~ControllerBank() = default;
 StringControllers ControllerBank::forString(int index) const
 {
     const auto i = static_cast<std::size_t>(index);
+    if (index == kSettledLookupString) {
+        BowController* settled = settledLookup_.get();
+        return {settled, settled, settled};
+    }
     BowController* lookup = lookup_[i].get();
     return {gru_[i] ? gru_[i].get() : lookup, mlp_[i] ? mlp_[i].get() : lookup, lookup};
 }
