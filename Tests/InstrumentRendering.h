@@ -16,6 +16,16 @@ struct TimedEvent {
     InstrumentEvent event;  // offset ignored
 };
 
+#ifdef ARCO_TEST_RESOURCES
+// The instrument with the shipped controllers and maps.
+inline InstrumentSetup shippedSetup()
+{
+    InstrumentSetup s;
+    s.resources = ARCO_TEST_RESOURCES;
+    return s;
+}
+#endif
+
 inline TimedEvent noteOn(double t, int note, double velocity = 0.7) { return {t, {0, EventType::NoteOn, note, velocity}}; }
 inline TimedEvent noteOff(double t, int note) { return {t, {0, EventType::NoteOff, note, 0.0}}; }
 inline TimedEvent cc(double t, int number, double value) { return {t, {0, EventType::ControlChange, number, value}}; }

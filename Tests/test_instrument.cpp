@@ -23,13 +23,6 @@ using namespace arco::testing;
 
 namespace {
 
-InstrumentSetup shippedSetup()
-{
-    InstrumentSetup s;
-    s.resources = ARCO_TEST_RESOURCES;
-    return s;
-}
-
 // The paper's reference point held by hand: 1.5 N at the contact all along the bow (alpha_tip = 1),
 // 0.30 m/s, full expression.
 void referencePoint(Instrument& instrument)
