@@ -32,6 +32,25 @@ NoteMeasure heldNote(Instrument& instrument, int midi, double velocity, double s
 constexpr double kSettledWithin = 0.12;  // s: "about 100 ms"; D4 measures 110-113 ms, A and E 12-52 ms
 constexpr double kPeriodicShare = 0.95;
 
+// Renders the phrase and hears each note on its own string's stem (the string the instrument
+// gives it: the highest open string at or below it).
+void expectEachNoteCleanOnItsString(Instrument& instrument, const std::vector<PhraseNote>& notes, double seconds)
+{
+    std::vector<std::vector<float>> stems;
+    render(instrument, phraseEvents(notes), seconds, 256, nullptr, &stems);
+    for (const PhraseNote& n : notes) {
+        std::size_t string = 0;
+        for (std::size_t k = 0; k < kOpenStrings.size(); ++k)
+            if (n.midi >= kOpenStrings[k].midiNote)
+                string = k;
+        const NoteMeasure m = hear(stems[string], 48000.0, {n}).notes.front().steady;
+        INFO("note " << n.midi << " at " << n.start << " s: periodic " << m.periodicShare << ", settles in "
+                     << m.settlingSeconds << " s");
+        CHECK(m.periodicShare >= kPeriodicShare);
+        CHECK(m.settlingSeconds <= kSettledWithin);
+    }
+}
+
 } // namespace
 
 TEST_CASE("the attack's force lies inside the steady Helmholtz band at every velocity", "[clean][attack]")
@@ -86,18 +105,7 @@ TEST_CASE("string crossings settle, each string heard on its own", "[clean]")
     // they make one periodic signal an octave below), which is the violin's sound, not the bow's.
     const std::vector<PhraseNote> notes{{69, 0.7, 0.0, 0.6}, {76, 0.8, 0.6, 0.6}, {69, 0.6, 1.2, 0.6},
                                         {62, 0.8, 1.8, 0.6}, {69, 0.9, 2.4, 0.6}};
-    std::vector<std::vector<float>> stems;
-    const std::vector<TimedEvent> events = phraseEvents(notes);
-    render(instrument, events, 3.1, 256, nullptr, &stems);
-    for (const PhraseNote& n : notes) {
-        const int string = n.midi >= 76 ? 3 : (n.midi >= 69 ? 2 : (n.midi >= 62 ? 1 : 0));
-        const HeardPhrase h = hear(stems[static_cast<std::size_t>(string)], 48000.0, {n});
-        const NoteMeasure& m = h.notes.front().steady;
-        INFO("note " << n.midi << " at " << n.start << " s: periodic " << m.periodicShare << ", settles in "
-                     << m.settlingSeconds << " s");
-        CHECK(m.periodicShare >= kPeriodicShare);
-        CHECK(m.settlingSeconds <= kSettledWithin);
-    }
+    expectEachNoteCleanOnItsString(instrument, notes, 3.1);
 }
 
 TEST_CASE("a note re-bowed on its ringing string settles", "[clean]")
@@ -107,16 +115,7 @@ TEST_CASE("a note re-bowed on its ringing string settles", "[clean]")
     // Detached: each note starts as the last one ends, on a string still ringing from it. A4 twice,
     // the second harder; then D4 and G4 on the D string (a new finger under a new bow).
     const std::vector<PhraseNote> notes{{69, 0.7, 0.0, 0.7}, {69, 0.9, 0.7, 0.7}, {62, 0.8, 1.4, 0.7}, {67, 0.8, 2.1, 0.7}};
-    std::vector<std::vector<float>> stems;
-    render(instrument, phraseEvents(notes), 2.9, 256, nullptr, &stems);
-    for (const PhraseNote& n : notes) {
-        const HeardPhrase h = hear(stems[n.midi >= 69 ? 2 : 1], 48000.0, {n});
-        const NoteMeasure& m = h.notes.front().steady;
-        INFO("note " << n.midi << " at " << n.start << " s: periodic " << m.periodicShare << ", settles in "
-                     << m.settlingSeconds << " s");
-        CHECK(m.periodicShare >= kPeriodicShare);
-        CHECK(m.settlingSeconds <= kSettledWithin);
-    }
+    expectEachNoteCleanOnItsString(instrument, notes, 2.9);
 }
 
 TEST_CASE("a long note stays periodic through its bow changes and the approach to the tip", "[clean]")
