@@ -149,9 +149,6 @@ TEST_CASE("every factory preset plays clean on every string", "[clean][presets]"
     instrument.prepare(48000.0, 256);
     for (const auto& file : factoryPresetFiles(ARCO_TEST_RESOURCES)) {
         const Preset preset = loadPreset(file);
-        // Sul ponticello (beta 0.06, a manual 3.2 N) is not: no one manual force is inside the
-        // band at that bow position on G and on E both (docs/instrument.md).
-        const bool knownRough = preset.name == "Sul ponticello";
         for (const OpenString& s : kOpenStrings) {
             instrument.reset();
             applyPreset(instrument, preset);
@@ -162,10 +159,7 @@ TEST_CASE("every factory preset plays clean on every string", "[clean][presets]"
             w.steadyFrom = 0.55;  // G settles in up to 0.26 s at this velocity
             const NoteMeasure m = measureNote(h.frames, w);
             INFO(preset.name << " on " << s.name << ": periodic " << m.periodicShare);
-            if (knownRough)
-                WARN(preset.name << " on " << s.name << ": periodic " << m.periodicShare << " (known rough)");
-            else
-                CHECK(m.periodicShare >= kPeriodicShare);
+            CHECK(m.periodicShare >= kPeriodicShare);
         }
     }
 }
