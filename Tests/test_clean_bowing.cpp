@@ -153,10 +153,10 @@ TEST_CASE("every factory preset plays clean on every string", "[clean][presets]"
             instrument.reset();
             applyPreset(instrument, preset);
             // The note starts once the preset's parameter ramps (50 ms) are over, as after loading it.
-            const std::vector<PhraseNote> notes{{s.midiNote, 90.0 / 127.0, 0.1, 1.2}};
+            const std::vector<PhraseNote> notes{{s.midiNote, 64.0 / 127.0, 0.1, 1.2}};
             const HeardPhrase h = playAndHear(instrument, notes, {}, 1.35);
             NoteWindow w = steadyWindow(notes.front());
-            w.steadyFrom = 0.55;  // G settles in up to 0.26 s at this velocity
+            w.steadyFrom = 0.55;  // G settles in up to 0.26 s
             const NoteMeasure m = measureNote(h.frames, w);
             INFO(preset.name << " on " << s.name << ": periodic " << m.periodicShare);
             CHECK(m.periodicShare >= kPeriodicShare);
