@@ -1,0 +1,107 @@
+#include "instrument/Intonation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "diagnostics/Parabola.h"
+
+namespace arco {
+
+void Intonation::prepare(double nominalPeriod)
+{
+    window_ = static_cast<int>(std::lround(2.0 * nominalPeriod));
+    const double longest = std::ceil((1.0 + kSearchSpan) * nominalPeriod) + 6.0;
+    if (!(nominalPeriod > 8.0) || window_ > kMaxWindow || window_ + 2.0 * longest + 2.0 > kRingLength)
+        throw std::invalid_argument("intonation: the string's period must be 8.." +
+                                    std::to_string(kMaxWindow / 2) + " samples, got " + std::to_string(nominalPeriod));
+    nominal_ = nominalPeriod;
+    smoothing_ = 1.0 - std::exp(-static_cast<double>(kHop) / (kTimeConstantPeriods * nominalPeriod));
+    reset();
+}
+
+void Intonation::reset()
+{
+    ring_.fill(0.0);
+    write_ = filled_ = sinceMeasure_ = 0;
+    logRatio_ = 0.0;
+    locked_ = false;
+    lastPeriod_ = 0.0;
+    lastAperiodicity_ = 1.0;
+}
+
+double Intonation::clockScale(double amount) const
+{
+    if (!(amount > 0.0))
+        return 1.0;
+    return std::exp(std::min(amount, 1.0) * logRatio_);
+}
+
+double Intonation::heardPeriod() const { return nominal_ * std::exp(logRatio_); }
+
+double Intonation::difference(int lag) const
+{
+    double sum = 0.0;
+    for (int j = 0; j < window_; ++j) {
+        const double e = sample(j) - sample(j + lag);
+        sum += e * e;
+    }
+    return sum;
+}
+
+void Intonation::measure()
+{
+    const int lo = static_cast<int>(std::floor((1.0 - kSearchSpan) * nominal_));
+    const int hi = static_cast<int>(std::ceil((1.0 + kSearchSpan) * nominal_));
+    // Two periods back at the longest lag, and one lag beyond for the parabola.
+    if (filled_ < window_ + 2 * hi + 3)
+        return;
+    // The window's variance, its DC (the bow's static pull on the bridge) removed.
+    double sum = 0.0, squares = 0.0;
+    for (int j = 0; j < window_ + hi; ++j) {
+        const double x = sample(j);
+        sum += x;
+        squares += x * x;
+    }
+    const double count = window_ + hi;
+    const double variance = std::max(0.0, squares / count - (sum / count) * (sum / count));
+    if (std::sqrt(variance) < kForceFloor)
+        return;  // at rest: hold
+
+    // The lags to search: near the last period once locked, the whole span otherwise.
+    int from = lo, to = hi;
+    if (locked_) {
+        const auto centre = static_cast<int>(std::lround(lastPeriod_));
+        from = std::max(lo, centre - 4);
+        to = std::min(hi, centre + 4);
+    }
+    int best = from;
+    double bestValue = difference(from);
+    for (int lag = from + 1; lag <= to; ++lag) {
+        const double v = difference(lag);
+        if (v < bestValue) {
+            bestValue = v;
+            best = lag;
+        }
+    }
+    if (locked_ && (best == from || best == to) && (from > lo || to < hi)) {
+        locked_ = false;  // the period moved out of the narrow search: look everywhere next time
+        return;
+    }
+    lastAperiodicity_ = bestValue / (2.0 * window_ * variance);
+    if (!(lastAperiodicity_ < kPeriodicAperiodicity) || best <= lo || best >= hi) {
+        locked_ = false;
+        return;  // not a periodic window (or no period in the span): hold
+    }
+    // Refined at twice the period (see the header).
+    const double first = refinedMinimum([this](long lag) { return difference(static_cast<int>(lag)); }, best, best - 1, best + 1, 0);
+    const double period =
+        0.5 * refinedMinimum([this](long lag) { return difference(static_cast<int>(lag)); }, std::lround(2.0 * first),
+                             2L * lo, 2L * hi + 2);
+    lastPeriod_ = period;
+    locked_ = true;
+    logRatio_ += smoothing_ * (std::log(period / nominal_) - logRatio_);
+}
+
+} // namespace arco
