@@ -32,3 +32,9 @@ add_test(NAME cli.render_play COMMAND ${CMAKE_COMMAND} -E env ARCO=$<TARGET_FILE
 # The engine's numbers in exact hex, for comparing two builds (scripts/compare-builds.sh).
 add_executable(arco_fingerprint tools/fingerprint.cpp)
 target_link_libraries(arco_fingerprint PRIVATE arco_physics)
+
+# The listener's measuring tool: renders the issue-17 phrases and prints pitch, periodicity,
+# settling and levels (Tests/tools/listen.cpp). Not a test; built with the tests.
+add_executable(arco_listen tools/listen.cpp)
+target_link_libraries(arco_listen PRIVATE arco_instrument)
+target_compile_definitions(arco_listen PRIVATE ARCO_TEST_RESOURCES="${PROJECT_SOURCE_DIR}/Resources")

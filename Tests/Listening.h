@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 #include <vector>
 
 #include "InstrumentRendering.h"
@@ -109,6 +111,24 @@ inline HeardPhrase playAndHear(Instrument& instrument, const std::vector<PhraseN
             seconds = std::max(seconds, n.start + n.duration + 0.5);
     std::vector<float> audio = render(instrument, events, seconds, 256);
     return hear(std::move(audio), instrument.sampleRate(), notes, a4);
+}
+
+// The instrument with the shipped controllers, at 48 kHz, every parameter at its default and then
+// `parameters`, at rest. One instance per test binary (loading the controllers takes a while).
+inline Instrument& shippedInstrument(std::initializer_list<std::pair<ParameterId, double>> parameters = {})
+{
+    static Instrument instrument([] {
+        InstrumentSetup s;
+        s.resources = ARCO_TEST_RESOURCES;
+        return s;
+    }());
+    instrument.prepare(48000.0, 256);
+    for (const ParameterInfo& p : parameterTable())
+        instrument.setParameter(p.id, p.defaultValue);
+    for (const auto& [id, value] : parameters)
+        instrument.setParameter(id, value);
+    instrument.reset();
+    return instrument;
 }
 
 // One note after the other, each `duration` long with `gap` of silence between.

@@ -88,6 +88,8 @@ TEST_CASE("the reference point sounds at the engine's flattened pitch at 44.1 an
     for (double rate : {44100.0, 96000.0}) {
         Instrument instrument(shippedSetup());
         instrument.prepare(rate, 256);
+        // The raw string, without the ear's correction (docs/intonation.md).
+        instrument.setParameter(ParameterId::Intonation, 0.0);
         referencePoint(instrument);
         const TimedEvent events[] = {noteOn(0.0, 69)};
         std::vector<StepReport> reports;
@@ -99,6 +101,15 @@ TEST_CASE("the reference point sounds at the engine's flattened pitch at 44.1 an
         // The engine's own figure at this point (README, `arco reproduce validation`): 432.43 Hz.
         CHECK(std::fabs(cents(audio, 432.43)) < 3.0);
         CHECK(helmholtzShare(reports, 0.2, 1.9) > 0.9);
+
+        // With the intonation on (the default) the same bowing sounds at A4 = 440 Hz.
+        Instrument corrected(shippedSetup());
+        corrected.prepare(rate, 256);
+        referencePoint(corrected);
+        const std::vector<float> heard = render(corrected, events, 1.9, 256);
+        const double inTune = measurePitch(segment(heard, rate, 1.0, 1.9), rate, 400.0, 450.0);
+        INFO("corrected: " << inTune << " Hz");
+        CHECK(std::fabs(cents(inTune, 440.0)) < 3.0);
     }
 }
 
@@ -234,6 +245,10 @@ TEST_CASE("a parameter step ramps: no sample-to-sample jump beyond the note's ow
         const double from = id == ParameterId::OutputGain ? -12.0 : 0.3;
         const double to = id == ParameterId::OutputGain ? 12.0 : 1.0;
         instrument.setParameter(id, from);
+        // The raw string: the ramps are the subject here, and with the intonation on, its clock
+        // moves the string's samples against the events, so which of the note's own slips is the
+        // steepest (the bounds below) changes from run to run of the chaotic bowing.
+        instrument.setParameter(ParameterId::Intonation, 0.0);
         const TimedEvent events[] = {noteOn(0.0, 69), parameter(1.0, id, to)};
         const std::vector<float> out = render(instrument, events, 1.5, 256);
         auto largestJump = [&](double a, double b) {

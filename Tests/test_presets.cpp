@@ -146,3 +146,23 @@ TEST_CASE("a preset chosen on the command line starts at its values, not ramped 
     CHECK(differenceSettled < 1e-6);
     CHECK(differenceRamping > 1e-3);
 }
+
+TEST_CASE("a preset's cents table sets the twelve per-note offsets, and a bad table is refused", "[presets]")
+{
+    const Preset p = parsePreset(R"({"format": "arco-preset", "version": 1, "name": "Meantone-ish",
+        "parameters": {"tuning_a4": 415}, "cents": [10.3, -13.7, 3.4, 20.5, -3.4, 13.7, -10.3, 6.8, -17.1, 0, 17.1, -6.8]})",
+                                 "t");
+    CHECK(p.value(ParameterId::TuningA4) == 415.0);
+    CHECK(p.value(ParameterId::CentsC) == 10.3);
+    CHECK(p.value(ParameterId::CentsFSharp) == -10.3);
+    CHECK(p.value(centsParameterFor(71)) == -6.8);  // B4
+    CHECK(p.value(centsParameterFor(69)) == 0.0);
+    CHECK_THROWS_WITH(parsePreset(R"({"format": "arco-preset", "version": 1, "name": "x", "parameters": {}, "cents": [1, 2]})", "t"),
+                      Catch::Contains("cents") && Catch::Contains("12"));
+    CHECK_THROWS_WITH(parsePreset(R"({"format": "arco-preset", "version": 1, "name": "x", "parameters": {"cents_d": 3},
+        "cents": [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]})", "t"),
+                      Catch::Contains("cents_d"));
+    CHECK_THROWS_WITH(parsePreset(R"({"format": "arco-preset", "version": 1, "name": "x", "parameters": {},
+        "cents": [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 60]})", "t"),
+                      Catch::Contains("cents_b"));
+}

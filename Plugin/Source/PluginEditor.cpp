@@ -152,7 +152,8 @@ void ArcoEditor::resized()
     for (auto& panel : strings_)
         panel->setBounds(meters.removeFromLeft(w));
 
-    constexpr int kColumns = 4;
+    // Six columns since the tuning's fourteen controls (intonation, A4, a cents offset per pitch class).
+    constexpr int kColumns = 6;
     const int rows = (static_cast<int>(controls_.size()) + kColumns - 1) / kColumns;
     controls.removeFromTop(pad);
     const int cw = controls.getWidth() / kColumns, ch = controls.getHeight() / rows;

@@ -9,6 +9,7 @@
 
 #include "diagnostics/CepstralPeakProminence.h"
 #include "instrument/ControllerBank.h"
+#include "instrument/NoteLevel.h"
 #include "instrument/ParameterRamps.h"
 #include "instrument/StringAssignment.h"
 #include "instrument/StringVoice.h"
@@ -23,9 +24,17 @@ namespace {
 // Everything slower than the audio rate (parameter ramps, vibrato, pitch bend) advances on a grid
 // of this many host samples, counted from prepare(): the same instants whatever the block size.
 constexpr int kControlGrid = 16;
-// Bridge force (N) to output: a Helmholtz note at the paper's reference point peaks near 0.15, so
-// that four strings bowed hard together stay below full scale at 0 dB of output gain.
-constexpr double kOutputScale = 0.25;
+// Bridge force (N) to output. Measured with arco_listen chord (docs/levels.md): four strings
+// bowed at velocity 127, on the open strings and on chords of the body's hottest notes, peak at
+// -2.4 dBFS at most at 0 dB of output gain; a single note sits near -24 dBFS RMS.
+constexpr double kOutputScale = 0.16;
+// The open strings balanced: a Helmholtz bridge force is 2 Z v_b / beta at its jump, so at equal
+// bow speed the G string (Z = 0.318) pushes the bridge 4 dB harder than the A (0.200) and the E
+// (0.180) 1 dB softer. Each string's signal into the body is scaled by Z_A / Z, so equal bowing
+// gives equal force on the bridge; the raw bridge force (body amount 0) stays in newtons.
+double stringBalance(std::size_t string) { return kOpenStrings[2].impedance / kOpenStrings[string].impedance; }
+// How fast a string's level into the body follows its pitch (NoteLevel).
+constexpr double kLevelSeconds = 0.01;
 // CC numbers.
 constexpr int kCcModulation = 1, kCcBreath = 2, kCcExpression = 11, kCcStringSelect = 16;
 // CC1 at full scale gives this vibrato depth.
@@ -49,6 +58,10 @@ struct Instrument::Impl {
     int chunk = 0;  // largest segment rendered at once (the prepared block size)
     std::array<std::vector<float>, kStringCount> buffers;
     ViolinBody body;                                 // the mix's
+    NoteLevel noteLevel;                             // each string's level into the body, by its pitch
+    std::array<double, kStringCount> levelGain{};    // smoothed noteLevel.gain of each string's pitch
+    std::array<bool, kStringCount> sounding{};
+    double levelSmoothing = 0.0;                     // one-pole coefficient per control-grid tick
     std::array<ViolinBody, kStringCount> stemBodies;  // each string's, run only when stems are asked for
     // The CPP meter reads the raw bridge force at 44.1 or 48 kHz: above that rate the input is
     // averaged down by a whole factor first (the quefrency band ends at 1.25 kHz, and one analysis
@@ -77,6 +90,10 @@ struct Instrument::Impl {
         c.releaseSeconds = parameters.value(ParameterId::ReleaseTime) * 1e-3;
         c.beta = parameters.value(ParameterId::Beta);
         c.strokeMode = static_cast<StrokeModeKind>(static_cast<int>(parameters.value(ParameterId::StrokeMode)));
+        c.intonation = parameters.value(ParameterId::Intonation);
+        c.tuning.a4 = parameters.value(ParameterId::TuningA4);
+        for (int k = 0; k < kPitchClasses; ++k)
+            c.tuning.cents[static_cast<std::size_t>(k)] = parameters.value(centsParameterFor(k));
         return c;
     }
 
@@ -101,6 +118,13 @@ struct Instrument::Impl {
             // A violinist's vibrato rocks a stopping finger: an open string has none.
             const bool stopped = v.meter().note > kOpenStrings[k].midiNote;
             v.setPitchOffset(bendSemitones + (stopped ? vibrato : 0.0));
+            // The level follows the sounding pitch over ~10 ms: a legato change or a bend glides.
+            // A string starting from rest takes its note's level at once.
+            if (!v.silent()) {
+                const double target = stringBalance(k) * noteLevel.gain(v.meter().pitchHz);
+                levelGain[k] = sounding[k] ? levelGain[k] + levelSmoothing * (target - levelGain[k]) : target;
+            }
+            sounding[k] = !v.silent();
         }
     }
 
@@ -182,15 +206,18 @@ struct Instrument::Impl {
         int meterSamples = 0;
         for (int i = 0; i < n; ++i) {
             const auto at = static_cast<std::size_t>(i);
-            double raw = 0.0;
-            for (std::size_t k = 0; k < voices.size(); ++k)
+            double raw = 0.0, leveled = 0.0;
+            for (std::size_t k = 0; k < voices.size(); ++k) {
                 raw += buffers[k][at];
-            out[i] = static_cast<float>(gain * ((1.0 - wet) * raw + wet * body.process(raw)));
+                leveled += levelGain[k] * buffers[k][at];
+            }
+            out[i] = static_cast<float>(gain * ((1.0 - wet) * raw + wet * body.process(leveled)));
             // The body is linear, so the stems' bodies sum to the mix's (to rounding).
             if (withStems)
                 for (std::size_t k = 0; k < voices.size(); ++k) {
                     const double x = buffers[k][at];
-                    stems[k][offset + i] = static_cast<float>(gain * ((1.0 - wet) * x + wet * stemBodies[k].process(x)));
+                    stems[k][offset + i] =
+                        static_cast<float>(gain * ((1.0 - wet) * x + wet * stemBodies[k].process(levelGain[k] * x)));
                 }
             cppSum += raw;
             if (++cppPhase == cppDecimation) {
@@ -236,6 +263,8 @@ void Instrument::prepare(double sampleRate, int maxBlockSize)
         b.assign(static_cast<std::size_t>(s.chunk), 0.0f);
     s.parameters.prepare(sampleRate);
     s.body.prepare(sampleRate);
+    s.noteLevel.prepare(s.body);
+    s.levelSmoothing = 1.0 - std::exp(-kControlGrid / (kLevelSeconds * sampleRate));
     for (ViolinBody& b : s.stemBodies)
         b.prepare(sampleRate);
     s.cppDecimation = std::max(1, static_cast<int>(sampleRate / 44100.0));
@@ -252,6 +281,9 @@ void Instrument::reset()
     for (StringVoice& v : s.voices)
         v.reset();
     s.body.reset();
+    for (std::size_t k = 0; k < s.levelGain.size(); ++k)
+        s.levelGain[k] = stringBalance(k);
+    s.sounding.fill(false);
     for (ViolinBody& b : s.stemBodies)
         b.reset();
     s.cpp.reset();

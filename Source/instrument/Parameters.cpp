@@ -32,6 +32,20 @@ const std::array<ParameterInfo, kParameterCount> kTable{{
     {P::OutputGain, "output_gain", "Output gain", "dB", -60, 12, 0, {}, 0.03},
     {P::StrokeMode, "stroke_mode", "Detached bowing", "", 0, 1, 0, kStrokeModes, 0.0},
     {P::ReleaseTime, "release_ms", "Bow lift time", "ms", 5, 500, 40, {}, 0.0},
+    {P::Intonation, "intonation", "Intonation", "", 0, 1, 1, {}, 0.05},
+    {P::TuningA4, "tuning_a4", "Tuning (A4)", "Hz", 415, 466, 440, {}, 0.05},
+    {P::CentsC, "cents_c", "C offset", "cents", -50, 50, 0, {}, 0.05},
+    {P::CentsCSharp, "cents_cs", "C# offset", "cents", -50, 50, 0, {}, 0.05},
+    {P::CentsD, "cents_d", "D offset", "cents", -50, 50, 0, {}, 0.05},
+    {P::CentsDSharp, "cents_ds", "D# offset", "cents", -50, 50, 0, {}, 0.05},
+    {P::CentsE, "cents_e", "E offset", "cents", -50, 50, 0, {}, 0.05},
+    {P::CentsF, "cents_f", "F offset", "cents", -50, 50, 0, {}, 0.05},
+    {P::CentsFSharp, "cents_fs", "F# offset", "cents", -50, 50, 0, {}, 0.05},
+    {P::CentsG, "cents_g", "G offset", "cents", -50, 50, 0, {}, 0.05},
+    {P::CentsGSharp, "cents_gs", "G# offset", "cents", -50, 50, 0, {}, 0.05},
+    {P::CentsA, "cents_a", "A offset", "cents", -50, 50, 0, {}, 0.05},
+    {P::CentsASharp, "cents_as", "A# offset", "cents", -50, 50, 0, {}, 0.05},
+    {P::CentsB, "cents_b", "B offset", "cents", -50, 50, 0, {}, 0.05},
 }};
 
 } // namespace

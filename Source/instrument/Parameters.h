@@ -26,6 +26,20 @@ enum class ParameterId : int {
     OutputGain,        // dB
     StrokeMode,        // detached notes: each a down-bow from the frog, or alternating bows
     ReleaseTime,       // ms for the bow to lift after note-off
+    Intonation,        // 0 = the raw string's pitch (integer-period locking), 1 = the ear corrects it (docs/intonation.md)
+    TuningA4,          // Hz, the A4 that the notes' targets are tuned to
+    CentsC,            // per pitch class: cents added to the 12-TET target (a temperament), C ...
+    CentsCSharp,
+    CentsD,
+    CentsDSharp,
+    CentsE,
+    CentsF,
+    CentsFSharp,
+    CentsG,
+    CentsGSharp,
+    CentsA,
+    CentsASharp,
+    CentsB,            // ... B
     Count
 };
 
@@ -51,6 +65,13 @@ const std::array<ParameterInfo, kParameterCount>& parameterTable();
 const ParameterInfo& parameterInfo(ParameterId id);
 // Looks a parameter up by key; returns nullptr when there is none.
 const ParameterInfo* findParameter(std::string_view key);
+// The per-pitch-class cents offset parameter of a MIDI note.
+inline ParameterId centsParameterFor(int midiNote)
+{
+    return static_cast<ParameterId>(static_cast<int>(ParameterId::CentsC) + ((midiNote % 12) + 12) % 12);
+}
+inline constexpr int kPitchClasses = 12;
+
 // Clamps into range (and rounds discrete values); a NaN becomes the default.
 double sanitiseParameter(ParameterId id, double value);
 

@@ -106,7 +106,7 @@ Preset parsePreset(std::string_view textIn, const std::string& source)
         reject(source, "file", "expected a JSON object");
     for (const auto& item : j.items())
         if (item.key() != "format" && item.key() != "version" && item.key() != "name" && item.key() != "description" &&
-            item.key() != "parameters")
+            item.key() != "parameters" && item.key() != "cents")
             reject(source, item.key().substr(0, 40), "unknown field");
     if (text(j, "format", source, true) != "arco-preset")
         reject(source, "format", "expected \"arco-preset\"");
@@ -129,6 +129,18 @@ Preset parsePreset(std::string_view textIn, const std::string& source)
         if (!p)
             reject(source, "parameters." + item.key().substr(0, 40), "unknown parameter");
         preset.values[static_cast<std::size_t>(p->id)] = parameterValue(*p, item.value(), source);
+    }
+    if (j.contains("cents")) {
+        // The temperament as a table: twelve cents offsets, C to B, the cents_* parameters.
+        const json& table = j.at("cents");
+        if (!table.is_array() || table.size() != kPitchClasses)
+            reject(source, "cents", "expected an array of 12 numbers (C, C#, ... B), got " + excerpt(table));
+        for (int k = 0; k < kPitchClasses; ++k) {
+            const ParameterInfo& p = parameterInfo(centsParameterFor(k));
+            if (preset.values[static_cast<std::size_t>(p.id)])
+                reject(source, "cents", "given both as the table and as parameters." + std::string(p.key));
+            preset.values[static_cast<std::size_t>(p.id)] = parameterValue(p, table[static_cast<std::size_t>(k)], source);
+        }
     }
     return preset;
 }

@@ -4,6 +4,7 @@
 //   {"format": "arco-preset", "version": 1, "name": "Sul G", "description": "...",
 //    "parameters": {"string": "G", "vibrato_depth": 25}}
 //
+// A temperament may be given as a table, "cents": [12 numbers, C to B], the cents_* parameters.
 // Values are in each parameter's unit; a discrete parameter takes its choice name or its index.
 // Parameters left out take their defaults, so a preset always means the same sound. A preset is
 // checked whole before anything is applied: an invalid one is rejected with the field named and

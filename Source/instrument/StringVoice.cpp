@@ -45,6 +45,7 @@ void StringVoice::prepare(int stringIndex, double hostRate, const StringControll
     velocity_.assign(maxAnalysed, 0.0);
     displacement_.assign(maxAnalysed, 0.0);
     resampler_.prepare(&StringVoice::pullSample, this);
+    intonation_.prepare(openRate_ / open_->f0);
     reset();
 }
 
@@ -52,6 +53,8 @@ void StringVoice::reset()
 {
     string_.reset();
     resampler_.reset();
+    intonation_.reset();
+    clockScale_ = 1.0;
     gesture_ = Gesture::Idle;
     reversing_ = false;
     heldCount_ = 0;
@@ -139,11 +142,24 @@ void StringVoice::setPitchOffset(double semitones)
     updatePitch();
 }
 
+void StringVoice::setControls(const VoiceControls& controls)
+{
+    const bool retuned = controls.tuning != controls_.tuning;
+    controls_ = controls;
+    const double a = controls_.intonation;
+    // The ear's correction, and the hand's move from the string table's open pitch to its target.
+    const double scale = a > 0.0 ? intonation_.clockScale(a) * std::exp2(a * equalTemperedOffsetCents(*open_) / 1200.0) : 1.0;
+    if (retuned || scale != clockScale_) {
+        clockScale_ = scale;
+        updatePitch();
+    }
+}
+
 void StringVoice::updatePitch()
 {
-    const double semitones = (note_ < 0 ? 0.0 : note_) + pitchOffset_;
+    const double semitones = (note_ < 0 ? 0.0 : note_) + pitchOffset_ + (open_ ? controls_.tuning.semitones(note_ < 0 ? open_->midiNote : midiNote_) : 0.0);
     pitchRatio_ = clamp(std::exp2(semitones / 12.0), 1.0 / kMaxPitchRatio, kMaxPitchRatio);
-    resampler_.setRatio(hostRate_ / (openRate_ * pitchRatio_));
+    resampler_.setRatio(hostRate_ / (openRate_ * pitchRatio_ * clockScale_));
     meter_.pitchHz = open_ ? open_->f0 * pitchRatio_ : 0.0;
 }
 
@@ -310,6 +326,8 @@ float StringVoice::nextSample()
         ++meter_.resets;
         return 0.0f;
     }
+    if (controls_.intonation > 0.0)
+        intonation_.push(out.bridgeForce);
 
     stroke_.position = clamp(stroke_.position + velocity * dt / stroke_.bowLength, 0.0, 1.0);
     const bool held = gesture_ == Gesture::Attack || gesture_ == Gesture::Sustain;

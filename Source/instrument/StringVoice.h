@@ -28,7 +28,9 @@
 
 #include "control/BowController.h"
 #include "control/ControlLoop.h"
+#include "instrument/Intonation.h"
 #include "instrument/Meters.h"
+#include "instrument/NoteTuning.h"
 #include "instrument/Parameters.h"
 #include "instrument/StringResampler.h"
 #include "physics/BowStroke.h"
@@ -56,6 +58,9 @@ struct VoiceControls {
     double releaseSeconds = 0.04;
     double beta = 0.1;
     StrokeModeKind strokeMode = StrokeModeKind::DownBowFromFrog;
+    // The ear and hand (instrument/Intonation.h) and the tuning the notes' targets follow.
+    double intonation = 1.0;
+    NoteTuning tuning;
 };
 
 class StringVoice {
@@ -84,7 +89,8 @@ public:
 
     // Pitch modulation in semitones (bend, vibrato) on top of the note. Takes effect at once.
     void setPitchOffset(double semitones);
-    void setControls(const VoiceControls& controls) { controls_ = controls; }
+    // Also retunes: the intonation's clock correction and the tuning take effect here.
+    void setControls(const VoiceControls& controls);
     // Host time of the samples being rendered, for the step reports.
     void setHostTime(double seconds) { hostTime_ = seconds; }
     void setOutputCepstrum(double cpp) { outputCpp_ = cpp; }
@@ -131,6 +137,8 @@ private:
     CommandBox box_;
     BowedString string_;
     StringResampler resampler_;
+    Intonation intonation_;
+    double clockScale_ = 1.0;  // the intonation's factor on the string's clock
     std::vector<double> velocity_, displacement_;  // the analysed part of a step, sized for the highest pitch
 
     // Pitch

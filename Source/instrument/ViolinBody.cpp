@@ -100,13 +100,8 @@ void ViolinBody::prepare(double sampleRate)
     sections_ = (modes_ + kLanes - 1) / kLanes * kLanes;  // the padding has c = a1 = a2 = 0
 
     gain_ = 1.0;
-    double in = 0.0, out = 0.0;
-    for (int k = 1; k * kBodyReferenceF0 <= kBodyReferenceBandHz && k * kBodyReferenceF0 < 0.5 * sampleRate; ++k) {
-        const double weight = 1.0 / (static_cast<double>(k) * k);
-        in += weight;
-        out += weight * std::norm(response(k * kBodyReferenceF0));
-    }
-    gain_ = std::sqrt(in / out);
+    const SawtoothPowers reference = sawtoothPowers(kBodyReferenceF0);
+    gain_ = std::sqrt(reference.in / reference.out);
     for (int m = 0; m < modes_; ++m)
         c_[static_cast<std::size_t>(m)] *= gain_;
     reset();
@@ -127,6 +122,23 @@ std::complex<double> ViolinBody::response(double hz) const
     for (int m = 0; m < modes_; ++m)
         sum += c_[static_cast<std::size_t>(m)] * (1.0 - z2) / (1.0 + a1_[static_cast<std::size_t>(m)] * z1 + a2_[static_cast<std::size_t>(m)] * z2);
     return sum;
+}
+
+ViolinBody::SawtoothPowers ViolinBody::sawtoothPowers(double f0) const
+{
+    SawtoothPowers p;
+    for (int k = 1; k * f0 <= kBodyReferenceBandHz && k * f0 < 0.5 * sampleRate_; ++k) {
+        const double weight = 1.0 / (static_cast<double>(k) * k);
+        p.in += weight;
+        p.out += weight * std::norm(response(k * f0));
+    }
+    return p;
+}
+
+double ViolinBody::sawtoothGain(double f0) const
+{
+    const SawtoothPowers p = sawtoothPowers(f0);
+    return p.in > 0.0 ? std::sqrt(p.out / p.in) : 0.0;
 }
 
 bool ViolinBody::atRest() const

@@ -92,6 +92,9 @@ public:
     // The filter's frequency response at `hz`, from its coefficients (offline; for the loudness
     // normalisation and for docs; the tests measure the response from the output instead).
     std::complex<double> response(double hz) const;
+    // The RMS gain (out / in) for a Helmholtz-like bridge force at f0: a sawtooth, harmonic k with
+    // amplitude 1/k, every harmonic up to 20 kHz (and below Nyquist). 1 at kBodyReferenceF0.
+    double sawtoothGain(double f0) const;
     // True when every state value is exactly zero: silence in gives silence out.
     bool atRest() const;
     // Every state value (for tests: subnormals would show here).
@@ -107,6 +110,10 @@ public:
     }
 
 private:
+    struct SawtoothPowers {
+        double in = 0.0, out = 0.0;
+    };
+    SawtoothPowers sawtoothPowers(double f0) const;
     static constexpr int kLanes = 4;  // independent partial sums: the adds need not wait on each other
     static constexpr double kFlush = 1e-30;
     static double flushed(double v) { return std::fabs(v) < kFlush ? 0.0 : v; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -43,6 +44,8 @@ RenderBench benchRender(int repeats)
     RenderJob job;
     job.score = score.string();
     job.out = (temp.path / "demo.wav").string();
+    job.tailSeconds = 1.5;  // a fixed tail, so the benchmark renders the same length whatever the ring-down
+    job.tailFloorDb = std::numeric_limits<double>::quiet_NaN();
     RenderBench b;
     for (int k = 0; k < std::max(1, repeats); ++k) {
         const auto start = std::chrono::steady_clock::now();

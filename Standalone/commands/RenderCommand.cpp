@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include <unistd.h>
@@ -110,9 +111,14 @@ void registerRender(CLI::App& app, int& exitCode)
     sub->add_option("--block-size", j.blockSize, "Samples per process() call (the output does not depend on it)")
         ->check(CLI::Range(1, 16384))
         ->capture_default_str();
-    sub->add_option("--tail", j.tailSeconds, "Seconds rendered after the input ends, for the strings to ring")
-        ->check(CLI::Range(0.0, 60.0))
-        ->capture_default_str();
+    auto* tail = sub->add_option("--tail", j.tailSeconds,
+                                 "Seconds rendered after the input ends, for the strings to ring: exactly this many when given "
+                                 "alone, at most this many with --tail-floor (default: until the ring-down is below -90 dBFS, "
+                                 "at most 30 s)")
+                     ->check(CLI::Range(0.0, 60.0));
+    auto* floor = sub->add_option("--tail-floor", j.tailFloorDb,
+                                  "dBFS the ring-down must stay below for 0.1 s for the render to end (default -90)")
+                      ->check(CLI::Range(-200.0, 0.0));
     addInstrumentOptions(*sub, j.instrument);
     sub->add_option("--stems", j.stemsDirectory, "Directory for one WAV per string (G.wav D.wav A.wav E.wav), summing to the mix")
         ->group("Output");
@@ -120,9 +126,11 @@ void registerRender(CLI::App& app, int& exitCode)
     sub->add_option("--png", j.png, "Figure of the phrase: waveform, commands and eta per string")->group("Output");
     addJsonFlag(*sub, o->json);
     addQuietFlag(*sub, o->quiet);
-    sub->callback([o, midi, score, &exitCode] {
+    sub->callback([o, midi, score, tail, floor, &exitCode] {
         if (midi->count() == 0 && score->count() == 0)
             throw CLI::RequiredError("--midi or --score");
+        if (tail->count() > 0 && floor->count() == 0)
+            o->job.tailFloorDb = std::numeric_limits<double>::quiet_NaN();  // a fixed tail
         exitCode = runRender(*o);
     });
 }

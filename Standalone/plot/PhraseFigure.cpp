@@ -75,6 +75,27 @@ void WaveformEnvelope::add(const float* samples, int count)
     }
 }
 
+void WaveformEnvelope::shrinkTo(int columns)
+{
+    const auto old = static_cast<std::int64_t>(min_.size());
+    const std::int64_t used = std::clamp<std::int64_t>((seen_ * old + total_ - 1) / total_, 1, old);
+    std::vector<float> lo(static_cast<std::size_t>(columns), std::numeric_limits<float>::quiet_NaN()), hi = lo;
+    for (std::int64_t c = 0; c < columns; ++c) {
+        const std::int64_t from = c * used / columns;
+        const std::int64_t to = std::max(from + 1, (c + 1) * used / columns);
+        for (std::int64_t j = from; j < to && j < old; ++j) {
+            const auto at = static_cast<std::size_t>(j), into = static_cast<std::size_t>(c);
+            if (!std::isnan(min_[at]))
+                lo[into] = std::isnan(lo[into]) ? min_[at] : std::min(lo[into], min_[at]);
+            if (!std::isnan(max_[at]))
+                hi[into] = std::isnan(hi[into]) ? max_[at] : std::max(hi[into], max_[at]);
+        }
+    }
+    min_ = std::move(lo);
+    max_ = std::move(hi);
+    total_ = std::max<std::int64_t>(1, seen_);
+}
+
 PhraseFigureLayout phraseFigureLayout(const PhraseFigureInput& input)
 {
     PhraseFigureLayout layout;

@@ -18,6 +18,9 @@ class WaveformEnvelope {
 public:
     WaveformEnvelope(std::int64_t totalSamples, int columns);
     void add(const float* samples, int count);
+    // Re-bins what was seen into `columns` (fewer than were made): for a render that ended before
+    // the total it was made for (arco render's tail stops once the ring-down is over).
+    void shrinkTo(int columns);
     const std::vector<float>& minimum() const { return min_; }
     const std::vector<float>& maximum() const { return max_; }
 

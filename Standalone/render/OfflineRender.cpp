@@ -43,17 +43,23 @@ RenderStats renderTimeline(Instrument& instrument, const Timeline& timeline, con
         droppedBefore = m.droppedStepReports;
     }
 
-    for (std::int64_t done = 0; done < total;) {
+    const bool untilQuiet = std::isfinite(settings.tailFloorDb);
+    const double floor = untilQuiet ? std::pow(10.0, settings.tailFloorDb / 20.0) : 0.0;
+    const auto quietNeeded = static_cast<std::int64_t>(std::llround(kQuietTailSeconds * stats.sampleRate));
+    std::int64_t quiet = 0, done = 0;
+    while (done < total) {
         const int count = static_cast<int>(std::min<std::int64_t>(block, total - done));
         eventsInBlock(timeline, cursor, done, count, events);
         instrument.process(mix.data(), count, events, stems);
+        double blockPeak = 0.0;
         for (int i = 0; i < count; ++i) {
             const float x = mix[static_cast<std::size_t>(i)];
             if (!std::isfinite(x))
                 ++stats.nonFiniteSamples;
             else
-                stats.peak = std::max(stats.peak, static_cast<double>(std::abs(x)));
+                blockPeak = std::max(blockPeak, static_cast<double>(std::abs(x)));
         }
+        stats.peak = std::max(stats.peak, blockPeak);
         std::array<const float*, kStringCount> constStems{};
         for (int s = 0; s < kStringCount; ++s)
             constStems[s] = stemPointers[s];
@@ -64,11 +70,16 @@ RenderStats renderTimeline(Instrument& instrument, const Timeline& timeline, con
         done += count;
         if (progress)
             progress(done, total);
+        if (untilQuiet && done > timeline.endSample) {
+            quiet = blockPeak < floor ? quiet + count : 0;
+            if (quiet >= quietNeeded)
+                break;  // the ring-down is over
+        }
     }
     InstrumentMeters m;
     instrument.meters().read(m);
     stats.droppedStepReports = m.droppedStepReports - droppedBefore;
-    stats.samples = total;
+    stats.samples = done;
     stats.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return stats;
 }

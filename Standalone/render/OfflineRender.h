@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "instrument/Instrument.h"
@@ -16,7 +17,10 @@ namespace arco::cli {
 
 struct RenderSettings {
     int blockSize = 512;
-    double tailSeconds = 1.5;  // rendered after the timeline's end
+    double tailSeconds = 1.5;  // rendered after the timeline's end (at most, when tailFloorDb is set)
+    // When finite: the render ends as soon as the output, after the timeline's end, has stayed
+    // below this level (dBFS, sample peak) for kQuietTailSeconds; tailSeconds bounds it.
+    double tailFloorDb = std::numeric_limits<double>::quiet_NaN();
     bool stems = false;        // ask the instrument for each string's signal too
 };
 
@@ -42,7 +46,10 @@ struct RenderStats {
 RenderStats renderTimeline(Instrument& instrument, const Timeline& timeline, const RenderSettings& settings,
                            RenderSink& sink, const std::function<void(std::int64_t done, std::int64_t total)>& progress = {});
 
-// Samples the render of `timeline` will have: its end plus the tail.
+// How long the output must stay below the floor for the ring-down to count as over.
+inline constexpr double kQuietTailSeconds = 0.1;
+
+// Samples the render of `timeline` will have at most: its end plus the tail.
 std::int64_t renderLength(const Timeline& timeline, double sampleRate, double tailSeconds);
 
 // Keeps everything in memory (tests, benchmarks).

@@ -38,6 +38,10 @@ void requireDistinct(const std::vector<fs::path>& paths)
     }
 }
 
+// The figure's waveform is gathered this much finer than drawn, so that a render whose tail ends
+// early (once the ring-down is below the floor) still fills the plot's width when re-binned.
+constexpr int kTailColumnsFactor = 8;
+
 class FileSink : public RenderSink {
 public:
     FileSink(WavStream& mix, std::array<WavStream*, kStringCount> stems, WaveformEnvelope* envelope)
@@ -153,11 +157,12 @@ RenderOutcome runRenderJob(const RenderJob& job)
     RenderSettings settings;
     settings.blockSize = job.blockSize;
     settings.tailSeconds = job.tailSeconds;
+    settings.tailFloorDb = job.tailFloorDb;
     settings.stems = !job.stemsDirectory.empty();
     const std::int64_t total = renderLength(timeline, rate, job.tailSeconds);
     std::unique_ptr<WaveformEnvelope> envelope;
     if (png)
-        envelope = std::make_unique<WaveformEnvelope>(total, kPhraseFigureColumns);
+        envelope = std::make_unique<WaveformEnvelope>(total, kPhraseFigureColumns * kTailColumnsFactor);
     FileSink sink(mix, stems, envelope.get());
 
     Progress progress("render " + fs::path(job.out).filename().string(), static_cast<std::size_t>(total), job.progress);
@@ -173,7 +178,9 @@ RenderOutcome runRenderJob(const RenderJob& job)
                                  " non-finite samples; nothing was written (please report this with the input)");
     outcome.summary = summarise(outcome.stats.steps);
     outcome.inputSeconds = static_cast<double>(timeline.endSample) / rate;
-    const double duration = static_cast<double>(total) / rate;
+    const double duration = static_cast<double>(outcome.stats.samples) / rate;
+    if (envelope)
+        envelope->shrinkTo(kPhraseFigureColumns);
 
     if (meters)
         writeMeters(*meters, outcome.stats.steps);

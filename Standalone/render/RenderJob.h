@@ -19,7 +19,10 @@ struct RenderJob {
     int sampleRate = 48000;
     std::string bitDepth = "24";
     int blockSize = 512;
-    double tailSeconds = 1.5;
+    // After the input: until the output stays below tailFloorDb (NaN: exactly tailSeconds), for
+    // at most tailSeconds.
+    double tailSeconds = 30.0;
+    double tailFloorDb = -90.0;
     std::string stemsDirectory;
     std::string meters;
     std::string png;

@@ -1,0 +1,204 @@
+// Listens to the instrument as the issue-17 checks do and prints what it hears: a chromatic scale
+// G3-E6, velocity sweeps on G3 and A4, a held note through bow changes, a four-string chord at
+// velocity 127, the open strings' balance, and the ring-down to -90 dBFS.
+//
+//   arco_listen [chromatic|sweep|bows|chord|open|tail|all] [--preset NAME] [--set key=value]...
+//
+// Numbers: cents against 12-TET (A4 = 440 Hz unless the preset tunes otherwise), the periodic
+// share of the steady frames, the attack settling time (diagnostics/NoteListening.h), the tail's
+// cents after note-off, levels in dBFS. Rendering at 48 kHz with the shipped controllers.
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "../Listening.h"
+#include "instrument/Preset.h"
+
+using namespace arco;
+using namespace arco::testing;
+
+namespace {
+
+struct Options {
+    std::string what = "all";
+    std::string preset = "default";
+    std::vector<std::pair<std::string, double>> sets;
+};
+
+void configure(Instrument& instrument, const Options& o)
+{
+    applyPreset(instrument, findFactoryPreset(o.preset, ARCO_TEST_RESOURCES));
+    for (const auto& [key, value] : o.sets) {
+        const ParameterInfo* p = findParameter(key);
+        if (!p)
+            throw std::invalid_argument("unknown parameter '" + key + "'");
+        instrument.setParameter(p->id, value);
+    }
+    instrument.reset();
+}
+
+std::string noteName(int midi)
+{
+    static const char* names[] = {"C", "C#", "D", "D#", "E", "F", "F#", "G", "G#", "A", "A#", "B"};
+    return std::string(names[midi % 12]) + std::to_string(midi / 12 - 1);
+}
+
+void printNotes(const HeardPhrase& h, const char* label)
+{
+    std::printf("%-6s %4s %8s %7s %6s %8s %8s %7s\n", label, "vel", "cents", "spread", "per.", "settle", "tail c", "dBFS");
+    double sum = 0.0, worst = 0.0;
+    for (const HeardNote& n : h.notes) {
+        std::printf("%-6s %4d %+8.1f %7.1f %6.2f %7.0fms %+8.1f %7.1f\n", noteName(n.note.midi).c_str(),
+                    static_cast<int>(std::lround(n.note.velocity * 127.0)), n.steady.cents, n.steady.spreadCents,
+                    n.steady.periodicShare, 1e3 * n.steady.settlingSeconds, n.tail.cents, n.rmsDb);
+        sum += n.steady.cents;
+        worst = std::max(worst, std::fabs(n.steady.cents));
+    }
+    std::printf("mean %+.1f c, worst |%.1f| c over %zu notes\n\n", sum / static_cast<double>(h.notes.size()), worst,
+                h.notes.size());
+}
+
+void chromatic(Instrument& instrument)
+{
+    std::vector<int> midi;
+    for (int m = 55; m <= 88; ++m)
+        midi.push_back(m);
+    printNotes(playAndHear(instrument, sequence(midi, 90.0 / 127.0, 0.8, 0.3)), "note");
+}
+
+void sweep(Instrument& instrument)
+{
+    const std::vector<int> velocities{10, 20, 30, 40, 50, 64, 80, 90, 100, 115, 127};
+    for (int midi : {55, 69, 62, 72}) {
+        std::vector<PhraseNote> notes;
+        double t = 0.05;
+        for (int v : velocities) {
+            notes.push_back({midi, v / 127.0, t, 1.2});
+            t += 1.5;
+        }
+        printNotes(playAndHear(instrument, notes), noteName(midi).c_str());
+    }
+}
+
+void bows(Instrument& instrument)
+{
+    // A4 held 6 s at velocity 90 in alternating bows: the pitch every 250 ms.
+    const std::vector<PhraseNote> notes{{69, 90.0 / 127.0, 0.05, 6.0}};
+    const HeardPhrase h = playAndHear(instrument, notes);
+    std::printf("A4 held 6 s, cents per 250 ms:\n");
+    for (double t = 0.3; t + 0.25 <= 6.0; t += 0.25) {
+        NoteWindow w = steadyWindow(notes[0]);
+        w.steadyFrom = t;
+        w.steadyTo = t + 0.25;
+        const NoteMeasure m = measureNote(h.frames, w);
+        std::printf("  %.2f s %+6.1f c periodic %.2f\n", t, m.cents, m.periodicShare);
+    }
+    std::printf("\n");
+}
+
+void chord(Instrument& instrument)
+{
+    // The open strings, and chords of notes the body colours most (one per string).
+    const std::vector<std::vector<int>> chords{{55, 62, 69, 76}, {61, 68, 73, 85}, {59, 66, 70, 88}, {57, 64, 71, 81}};
+    for (const auto& c : chords)
+        for (double velocity : {100.0, 127.0}) {
+            std::vector<PhraseNote> notes;
+            for (int m : c)
+                notes.push_back({m, velocity / 127.0, 0.05, 2.5});
+            instrument.reset();
+            const HeardPhrase h = playAndHear(instrument, notes);
+            int over = 0;
+            for (float v : h.audio)
+                over += std::fabs(v) >= 1.0f ? 1 : 0;
+            std::printf("chord %s %s %s %s v%.0f: peak %+.2f dBFS, true peak %+.2f dBFS, %d samples at or over full scale, RMS %.1f dBFS\n",
+                        noteName(c[0]).c_str(), noteName(c[1]).c_str(), noteName(c[2]).c_str(), noteName(c[3]).c_str(), velocity,
+                        decibels(peakOf(h.audio)), decibels(truePeakOf(h.audio)), over, decibels(rmsOf(h.audio)));
+        }
+    std::printf("\n");
+}
+
+void open(Instrument& instrument)
+{
+    for (int v : {30, 64, 90, 127}) {
+        std::printf("open strings v%-3d:", v);
+        for (int m : {55, 62, 69, 76}) {
+            const std::vector<PhraseNote> notes{{m, v / 127.0, 0.05, 1.5}};
+            instrument.reset();
+            const HeardPhrase h = playAndHear(instrument, notes, {}, 1.6);
+            std::printf(" %s %6.1f dB (peak %6.1f)", noteName(m).c_str(), h.notes[0].rmsDb,
+                        decibels(peakOf(segment(h.audio, h.rate, 0.4, 1.5))));
+        }
+        std::printf("\n");
+    }
+    std::printf("\n");
+}
+
+void tail(Instrument& instrument)
+{
+    for (int m : {55, 69, 76}) {
+        instrument.reset();
+        const std::vector<PhraseNote> notes{{m, 100.0 / 127.0, 0.05, 1.0}};
+        const HeardPhrase h = playAndHear(instrument, notes, {}, 30.0);
+        std::printf("%s v100 1 s: falls below -60 dBFS %.2f s, -90 dBFS %.2f s after note-off; instrument tailSeconds %.1f\n",
+                    noteName(m).c_str(), timeBelow(h.audio, h.rate, -60.0) - 1.05, timeBelow(h.audio, h.rate, -90.0) - 1.05,
+                    instrument.tailSeconds());
+    }
+    std::printf("\n");
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--preset" && i + 1 < argc) {
+            o.preset = argv[++i];
+        } else if (a == "--set" && i + 1 < argc) {
+            const std::string kv = argv[++i];
+            const auto eq = kv.find('=');
+            if (eq == std::string::npos) {
+                std::fprintf(stderr, "--set needs key=value, got '%s'\n", kv.c_str());
+                return 2;
+            }
+            o.sets.emplace_back(kv.substr(0, eq), std::atof(kv.c_str() + eq + 1));
+        } else if (a == "--help" || a == "-h") {
+            std::printf("arco_listen [chromatic|sweep|bows|chord|open|tail|all] [--preset NAME] [--set key=value]...\n");
+            return 0;
+        } else if (a.rfind("--", 0) == 0) {
+            std::fprintf(stderr, "unknown option '%s'\n", a.c_str());
+            return 2;
+        } else {
+            o.what = a;
+        }
+    }
+    try {
+        InstrumentSetup setup;
+        setup.resources = ARCO_TEST_RESOURCES;
+        Instrument instrument(setup);
+        instrument.prepare(48000.0, 256);
+        const std::map<std::string, void (*)(Instrument&)> parts{{"chromatic", chromatic}, {"sweep", sweep}, {"bows", bows},
+                                                                {"chord", chord},         {"open", open},   {"tail", tail}};
+        bool any = false;
+        for (const auto& [name, run] : parts)
+            if (o.what == "all" || o.what == name) {
+                configure(instrument, o);
+                run(instrument);
+                any = true;
+            }
+        if (!any) {
+            std::fprintf(stderr, "unknown part '%s'\n", o.what.c_str());
+            return 2;
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "arco_listen: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
