@@ -81,3 +81,15 @@ TEST_CASE("The render's default tail lasts until the ring-down is below -90 dBFS
     const std::span<const float> before(sink.mix.data() + sink.mix.size() - 9600, 4800);
     CHECK(decibels(peakOf(before)) > -100.0);
 }
+
+TEST_CASE("A note's loudness follows its velocity", "[levels][listening]")
+{
+    // D5 on the A string at three velocities: each louder than the one before, and in tune.
+    const std::vector<PhraseNote> notes{{74, 20.0 / 127.0, 0.05, 1.0}, {74, 70.0 / 127.0, 1.25, 1.0}, {74, 1.0, 2.45, 1.0}};
+    const HeardPhrase h = playAndHear(shippedInstrument(), notes);
+    CAPTURE(h.notes[0].rmsDb, h.notes[1].rmsDb, h.notes[2].rmsDb);
+    CHECK(h.notes[1].rmsDb > h.notes[0].rmsDb + 1.5);
+    CHECK(h.notes[2].rmsDb > h.notes[1].rmsDb + 1.5);
+    for (const HeardNote& n : h.notes)
+        CHECK(std::fabs(n.steady.cents) < 5.0);
+}

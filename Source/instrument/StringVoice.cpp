@@ -233,6 +233,8 @@ void StringVoice::startStroke(const VoiceControls& controls, double velocity)
     }
     stroke_.alphaTip = controls_.alphaTip;
     stroke_.bowLength = settings_.bowLength;
+    // The manual bow is the parameters' force and speed, as a player holds them: velocity shapes only its attack.
+    noteDynamic_ = controls_.controller == ControllerKind::Manual ? 1.0 : velocityDynamic(velocity);
     const Attack attack = attackFor(velocity, *open_, pitchRatio_);
     learned_ = {clamp(attack.contactForce / transmissionAt(progress()), box_.frogForceMin, box_.frogForceMax),
                 clamp(settings_.amplitudeReferenceSpeed, box_.bowSpeedMin, box_.bowSpeedMax)};
@@ -241,8 +243,8 @@ void StringVoice::startStroke(const VoiceControls& controls, double velocity)
     rampFrom_ = rampTo_ = appliedTarget();
     // On the Guettler band for the force; but a very light bow (manual, far below the box) would
     // take seconds to get going at that rate, so the bow always reaches its speed within 100 ms.
-    const double speed = controls_.dynamic * rampTo_.bowSpeed;
-    acceleration_ = std::max(bandAcceleration(controls_.dynamic * transmissionAt(progress()) * rampTo_.frogForce, *open_, pitchRatio_),
+    const double speed = dynamic() * rampTo_.bowSpeed;
+    acceleration_ = std::max(bandAcceleration(dynamic() * transmissionAt(progress()) * rampTo_.frogForce, *open_, pitchRatio_),
                              speed / kLongestAttackSeconds);
     gesture_ = Gesture::Attack;
     gestureTime_ = 0.0;
@@ -277,8 +279,8 @@ float StringVoice::nextSample()
 
     const double ramp = static_cast<double>(sampleInStep_) / samplesPerStep_;
     const double frogForce = rampFrom_.frogForce + (rampTo_.frogForce - rampFrom_.frogForce) * ramp;
-    double speed = controls_.dynamic * (rampFrom_.bowSpeed + (rampTo_.bowSpeed - rampFrom_.bowSpeed) * ramp);
-    double force = controls_.dynamic * transmissionAt(progress()) * frogForce;
+    double speed = dynamic() * (rampFrom_.bowSpeed + (rampTo_.bowSpeed - rampFrom_.bowSpeed) * ramp);
+    double force = dynamic() * transmissionAt(progress()) * frogForce;
     switch (gesture_) {
     case Gesture::Idle:
         force = speed = 0.0;
@@ -382,7 +384,7 @@ void StringVoice::finishStep()
     // scheme is the stopped string's times the pitch ratio.
     const double targetF0 = open_->f0 * pitch;
     const double beta = string_.setup().geometry.beta;
-    const double targetAmplitude = settings_.amplitudeReferenceSpeed * controls_.dynamic * (1.0 - beta) / targetF0;
+    const double targetAmplitude = settings_.amplitudeReferenceSpeed * dynamic() * (1.0 - beta) / targetF0;
     const BowCommands during = rampTo_;
     const ControlFeatures z = controlFeatures(m, stepStartProgress_, m.displacementPeakToPeak / pitch, targetF0,
                                               targetAmplitude, learned_, settings_);
@@ -413,7 +415,7 @@ void StringVoice::finishStep()
         r.regime = m.regime;
         r.slipFrequency = m.slipFrequency;
         r.frogForce = physicalFrogForce();
-        r.bowSpeed = during.bowSpeed * controls_.dynamic;
+        r.bowSpeed = during.bowSpeed * dynamic();
         r.strokePosition = stepStartPosition_;
         r.direction = direction_;
         r.cepstralPeakProminence = outputCpp_;

@@ -63,6 +63,17 @@ struct VoiceControls {
     NoteTuning tuning;
 };
 
+// A note's velocity (0..1) as a scale of its bow speed and force, as expression is: the loudness
+// of a Helmholtz note follows the bow speed, and a common scale keeps the bow inside the
+// Schelleng wedge. 0.4 at velocity 0 (-8 dB), 1 at velocity 1. The controllers' strokes only: the
+// manual bow plays the parameters' force and speed.
+inline constexpr double kSoftestVelocityDynamic = 0.4;
+inline double velocityDynamic(double velocity)
+{
+    velocity = velocity < 0.0 ? 0.0 : (velocity > 1.0 ? 1.0 : velocity);
+    return kSoftestVelocityDynamic + (1.0 - kSoftestVelocityDynamic) * velocity;
+}
+
 class StringVoice {
 public:
     static constexpr int kMaxHeldNotes = 8;
@@ -125,6 +136,8 @@ private:
     BowCommands appliedTarget() const;
     void updatePitch();
     void setNote(int midiNote);
+    // Expression and the stroke's velocity together scale bow speed and force (docs/levels.md).
+    double dynamic() const { return controls_.dynamic * noteDynamic_; }
 
     // Fixed for the voice's life
     int index_ = 0;
@@ -164,6 +177,7 @@ private:
     BowCommands learned_;          // the controller's own commands
     BowCommands rampFrom_, rampTo_;  // applied commands ramped over the current step
     double contactForce_ = 0.0, bowSpeed_ = 0.0;  // at the contact this sample (speed signed)
+    double noteDynamic_ = 1.0;     // the stroke's velocity as a scale of bow speed and force
 
     // Control step
     int samplesPerStep_ = 1, analysedSamples_ = 1, sampleInStep_ = 0;
