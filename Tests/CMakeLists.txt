@@ -42,3 +42,9 @@ target_link_libraries(arco_fingerprint PRIVATE arco_physics)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME docs.links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py
          ${PROJECT_SOURCE_DIR})
+
+# The listener's measuring tool: renders the issue-17 phrases and prints pitch, periodicity,
+# settling and levels (Tests/tools/listen.cpp). Not a test; built with the tests.
+add_executable(arco_listen tools/listen.cpp)
+target_link_libraries(arco_listen PRIVATE arco_instrument)
+target_compile_definitions(arco_listen PRIVATE ARCO_TEST_RESOURCES="${PROJECT_SOURCE_DIR}/Resources")

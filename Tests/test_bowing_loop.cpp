@@ -111,6 +111,7 @@ TEST_CASE("ramped commands remove the steps at the string and leave the control 
     const double seconds = (episode.steps.size() - 2) * ControlSettings{}.stepSeconds;
     VoiceBowing ramped;  // the instrument's loop, without the attack ramp so that only the shape differs
     ramped.attackRamp = false;
+    ramped.velocityDynamic = false;  // and at the paper's bow speed, whatever the velocity
     const VoiceRun held = playA4(VoiceBowing::paper(), bank, seconds);
     const VoiceRun smooth = playA4(ramped, bank, seconds);
     REQUIRE(held.steps.size() == smooth.steps.size());

@@ -41,6 +41,7 @@ void StringVoice::prepare(int stringIndex, double hostRate, const StringControll
     loop_ = BowingLoop(setup, ControlSettings{}, options);
     openRate_ = loop_.string().sampleRate();
     resampler_.prepare(&StringVoice::pullSample, this);
+    intonation_.prepare(openRate_ / open_->f0);
     applyControls();
     reset();
 }
@@ -50,6 +51,8 @@ void StringVoice::reset()
     loop_.string().reset();
     loop_.placeBow(0.0, 1);
     resampler_.reset();
+    intonation_.reset();
+    clockScale_ = 1.0;
     gesture_ = Gesture::Idle;
     reversing_ = false;
     heldCount_ = 0;
@@ -67,17 +70,11 @@ void StringVoice::reset()
     updatePitch();
 }
 
-void StringVoice::setControls(const VoiceControls& controls)
-{
-    controls_ = controls;
-    applyControls();
-}
-
 void StringVoice::applyControls()
 {
     loop_.setController(controller());
     loop_.setAlphaTip(controls_.alphaTip);
-    loop_.setDynamic(controls_.dynamic);
+    loop_.setDynamic(dynamic());
     loop_.setPlayerCommands({controls_.manualFrogForce, controls_.manualBowSpeed}, controls_.controllerAmount);
 }
 
@@ -148,12 +145,27 @@ void StringVoice::setPitchOffset(double semitones)
     updatePitch();
 }
 
+void StringVoice::setControls(const VoiceControls& controls)
+{
+    const bool retuned = controls.tuning != controls_.tuning;
+    controls_ = controls;
+    applyControls();
+    const double a = controls_.intonation;
+    // The ear's correction, and the hand's move from the string table's open pitch to its target.
+    const double scale = a > 0.0 ? intonation_.clockScale(a) * std::exp2(a * equalTemperedOffsetCents(*open_) / 1200.0) : 1.0;
+    if (retuned || scale != clockScale_) {
+        clockScale_ = scale;
+        updatePitch();
+    }
+}
+
 void StringVoice::updatePitch()
 {
-    const double semitones = (note_ < 0 ? 0.0 : note_) + pitchOffset_;
+    const double semitones = (note_ < 0 ? 0.0 : note_) + pitchOffset_ +
+                             (open_ ? controls_.tuning.semitones(note_ < 0 ? open_->midiNote : midiNote_) : 0.0);
     pitchRatio_ = std::clamp(std::exp2(semitones / 12.0), 1.0 / kMaxPitchRatio, kMaxPitchRatio);
     loop_.setPitchRatio(pitchRatio_);
-    resampler_.setRatio(hostRate_ / (openRate_ * pitchRatio_));
+    resampler_.setRatio(hostRate_ / (openRate_ * pitchRatio_ * clockScale_));
     meter_.pitchHz = open_ ? open_->f0 * pitchRatio_ : 0.0;
 }
 
@@ -189,6 +201,10 @@ void StringVoice::startStroke(const VoiceControls& controls, double velocity)
             direction = 1;
         loop_.placeBow(s, direction);
     }
+    // The manual bow is the parameters' force and speed, as a player holds them: velocity shapes only its attack.
+    const bool scaled = bowing_.velocityDynamic && controls_.controller != ControllerKind::Manual;
+    noteDynamic_ = scaled ? velocityDynamic(velocity) : 1.0;
+    loop_.setDynamic(dynamic());
     const Attack attack = attackFor(velocity, *open_, pitchRatio_);
     loop_.startStroke({loop_.frogForceFor(attack.contactForce), loop_.settings().amplitudeReferenceSpeed}, controller(),
                       /*resetString=*/false);
@@ -289,6 +305,8 @@ float StringVoice::nextSample()
     const StringSample out = loop_.play(bow.force, bow.velocity);
     if (!std::isfinite(out.bridgeForce) || !std::isfinite(out.relativeVelocity)) [[unlikely]]
         return recoverFromBlowUp();
+    if (controls_.intonation > 0.0)
+        intonation_.push(out.bridgeForce);
     changeBowAtStrokeEnd(std::fabs(bow.velocity));
     if (gesture_ == Gesture::Idle)
         watchRingDown(out.bridgeForce);

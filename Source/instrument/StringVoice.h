@@ -32,7 +32,9 @@
 
 #include "control/BowController.h"
 #include "control/BowingLoop.h"
+#include "instrument/Intonation.h"
 #include "instrument/Meters.h"
+#include "instrument/NoteTuning.h"
 #include "instrument/Parameters.h"
 #include "instrument/StringResampler.h"
 #include "util/SpscQueue.h"
@@ -58,7 +60,21 @@ struct VoiceControls {
     double releaseSeconds = 0.04;
     double beta = 0.1;
     StrokeModeKind strokeMode = StrokeModeKind::DownBowFromFrog;
+    // The ear and hand (instrument/Intonation.h) and the tuning the notes' targets follow.
+    double intonation = 1.0;
+    NoteTuning tuning;
 };
+
+// A note's velocity (0..1) as a scale of its bow speed and force, as expression is: the loudness
+// of a Helmholtz note follows the bow speed, and a common scale keeps the bow inside the
+// Schelleng wedge. 0.4 at velocity 0 (-8 dB), 1 at velocity 1. The controllers' strokes only: the
+// manual bow plays the parameters' force and speed.
+inline constexpr double kSoftestVelocityDynamic = 0.4;
+inline double velocityDynamic(double velocity)
+{
+    velocity = velocity < 0.0 ? 0.0 : (velocity > 1.0 ? 1.0 : velocity);
+    return kSoftestVelocityDynamic + (1.0 - kSoftestVelocityDynamic) * velocity;
+}
 
 // How a voice's bowing loop runs, chosen once when it is prepared (docs/architecture.md). The
 // defaults are the instrument's; paper() is the loop of the episodes, so that the instrument plays
@@ -67,8 +83,9 @@ struct VoiceBowing {
     CommandShape commands = CommandShape::RampedPerSample;
     UpBowFrame upBows = UpBowFrame::Mirrored;
     bool attackRamp = true;  // false: the bow starts at its commanded speed, as an episode's does
+    bool velocityDynamic = true;  // false: velocity sets the attack only, the bow at the dynamic of expression alone
 
-    static VoiceBowing paper() { return {CommandShape::HeldPerStep, UpBowFrame::Mirrored, false}; }
+    static VoiceBowing paper() { return {CommandShape::HeldPerStep, UpBowFrame::Mirrored, false, false}; }
 };
 
 class StringVoice {
@@ -99,6 +116,7 @@ public:
 
     // Pitch modulation in semitones (bend, vibrato) on top of the note. Takes effect at once.
     void setPitchOffset(double semitones);
+    // Also retunes: the intonation's clock correction and the tuning take effect here.
     void setControls(const VoiceControls& controls);
     // Host time of the samples being rendered, for the step reports.
     void setHostTime(double seconds) { hostTime_ = seconds; }
@@ -138,6 +156,8 @@ private:
     BowController* controller() const;
     void updatePitch();
     void setNote(int midiNote);
+    // Expression and the stroke's velocity together scale bow speed and force (docs/levels.md).
+    double dynamic() const { return controls_.dynamic * noteDynamic_; }
 
     // Fixed for the voice's life
     int index_ = 0;
@@ -149,6 +169,8 @@ private:
     VoiceBowing bowing_;
     BowingLoop loop_;
     StringResampler resampler_;
+    Intonation intonation_;
+    double clockScale_ = 1.0;  // the intonation's factor on the string's clock
 
     // Pitch
     int note_ = -1;          // semitones above the open string
@@ -169,6 +191,7 @@ private:
     int reversalDirection_ = 1;    // the direction the bow had when the change began
     double reversalTime_ = 0.0, reversalLength_ = 0.0;
     double contactForce_ = 0.0, bowSpeed_ = 0.0;  // at the contact this sample (speed signed)
+    double noteDynamic_ = 1.0;     // the stroke's velocity as a scale of bow speed and force
 
     // Ring-down
     bool silent_ = true;

@@ -10,7 +10,8 @@ namespace arco::cli {
 
 // Refuses, before anything is rendered, a reference that cannot be compared with the render: not a
 // readable sound file, or of another sample rate, length or channel count (the message names which,
-// with both values). `frames` is the render's length in samples.
+// with both values). `frames` is the render's length in samples; -1 leaves the length unchecked,
+// for the check before a render whose tail ends when its ring-down does (checked again after it).
 void checkReference(const std::filesystem::path& reference, int sampleRate, std::int64_t frames, int channels = 1);
 
 struct Comparison {

@@ -41,6 +41,10 @@ void requireDistinct(const std::vector<fs::path>& paths)
     }
 }
 
+// The figure's waveform is gathered this much finer than drawn, so that a render whose tail ends
+// early (once the ring-down is below the floor) still fills the plot's width when re-binned.
+constexpr int kTailColumnsFactor = 8;
+
 class FileSink : public RenderSink {
 public:
     FileSink(WavStream& mix, std::array<WavStream*, kStringCount> stems, WaveformEnvelope* envelope, LoudnessMeter& meter)
@@ -129,6 +133,7 @@ RenderSettings renderSettings(const RenderJob& job)
     RenderSettings settings;
     settings.blockSize = job.blockSize;
     settings.tailSeconds = job.tailSeconds;
+    settings.tailFloorDb = job.tailFloorDb;
     settings.stems = !job.stemsDirectory.empty();
     return settings;
 }
@@ -177,7 +182,8 @@ RenderOutcome runRenderJob(const RenderJob& job)
     const Timeline& timeline = input.timeline;
     const std::string& title = input.title;
     if (!job.compare.empty())
-        checkReference(job.compare, job.sampleRate, renderLength(timeline, rate, job.tailSeconds));
+        checkReference(job.compare, job.sampleRate,
+                       std::isfinite(job.tailFloorDb) ? -1 : renderLength(timeline, rate, job.tailSeconds));
     if (!job.instrument.preset.empty())
         (void)resolvePreset(job.instrument.preset);  // refused now rather than after the instrument loads
 
@@ -230,7 +236,7 @@ RenderOutcome runRenderJob(const RenderJob& job)
     const std::int64_t total = renderLength(timeline, rate, job.tailSeconds);
     std::unique_ptr<WaveformEnvelope> envelope;
     if (png)
-        envelope = std::make_unique<WaveformEnvelope>(total, kPhraseFigureColumns);
+        envelope = std::make_unique<WaveformEnvelope>(total, kPhraseFigureColumns * kTailColumnsFactor);
     // A loudness target needs the whole render before the first sample can be written: it is kept in
     // memory then. Otherwise the render streams to its files and is measured on the way.
     LoudnessMeter meter(job.sampleRate);
@@ -270,7 +276,11 @@ RenderOutcome runRenderJob(const RenderJob& job)
     }
     outcome.summary = summarise(outcome.stats.steps);
     outcome.inputSeconds = static_cast<double>(timeline.endSample) / rate;
-    const double duration = static_cast<double>(total) / rate;
+    const double duration = static_cast<double>(outcome.stats.samples) / rate;
+    if (envelope)
+        envelope->shrinkTo(kPhraseFigureColumns);
+    if (!job.compare.empty())  // its length, now that the ring-down has said where the render ends
+        checkReference(job.compare, job.sampleRate, outcome.stats.samples);
 
     if (meters)
         writeMeters(*meters, outcome.stats.steps);
