@@ -186,7 +186,8 @@ TEST_CASE("batch lanes match scalar strings when the iteration cap binds", "[bat
 
 TEST_CASE("batch lanes match scalar strings while every lane's force changes every sample", "[batch]")
 {
-    // Each new force moves the folds a little: the warm-started fold search runs every sample.
+    // A new force every sample: the scalar strings find the folds through their table, the batch
+    // locates them for every lane at every change; the roots must agree bit for bit.
     BowedStringSetup setup;
     for (const BatchKernel kernel : kernelsToCompare()) {
         INFO("kernel " << batchKernelName(kernel));

@@ -187,3 +187,41 @@ TEST_CASE("non-finite inputs cannot poison the solve", "[solver]")
     const ContactSolution s = solver.solve(std::nan(""), ContactPhase::Stick, std::nan(""));
     CHECK(std::isfinite(s.relativeVelocity));
 }
+
+TEST_CASE("a solve that finds the folds from the table gives the root the located folds give, bit for bit", "[solver]")
+{
+    // Two solvers see the same coefficients; one has its folds located before every solve, the
+    // other locates them only when the table's bounds cannot decide. A sweep of v* through both
+    // limits, at forces moving every step, from every phase: every root, phase and iteration
+    // count must agree exactly, including those right at the table's bounds.
+    // (The table is built after the first few coefficients of a friction law, so most steps use it.)
+    ContactSolver lazy{FrictionCurve{}}, located{FrictionCurve{}};
+    int compared = 0, differing = 0;
+    for (int step = 0; step < 4000; ++step) {
+        const double a = coefficientFor(0.3 + 2.5 * step / 4000.0);
+        lazy.setCoefficient(a);
+        located.setCoefficient(a);
+        const ContactFolds& f = located.folds();
+        if (!f.multipleRoots)
+            continue;
+        // Points across the whole range, and a few ulps either side of each limit.
+        const double limits[] = {f.stickLimit, f.slipLimit};
+        const double x = -1.2 * f.stickLimit + 2.4 * f.stickLimit * ((step * 37) % 101) / 100.0;
+        for (const double limit : limits)
+            for (const double vStar : {x, limit, std::nextafter(limit, 0.0), std::nextafter(limit, 1.0), -limit,
+                                       limit * (1.0 + 1e-9), limit * (1.0 - 1e-9)})
+                for (const ContactPhase phase : {ContactPhase::Stick, ContactPhase::SlipPositive, ContactPhase::SlipNegative})
+                    for (const double guess : {0.0, 0.999 * f.stickEdge, 1.001 * f.slipEdge, vStar}) {
+                        // A copy per solve: each starts with the folds not located.
+                        const ContactSolver fresh = lazy;
+                        const ContactSolution l = fresh.solve(vStar, phase, guess);
+                        const ContactSolution e = located.solve(vStar, phase, guess);
+                        ++compared;
+                        differing += l.relativeVelocity != e.relativeVelocity || l.phase != e.phase ||
+                                     l.iterations != e.iterations || l.bisected != e.bisected;
+                    }
+    }
+    INFO(compared << " solves compared");
+    CHECK(compared > 100000);
+    CHECK(differing == 0);
+}

@@ -10,11 +10,8 @@ namespace arco {
 
 namespace {
 
-// A cold search gets the same budget as a bisection from the widest bracket to full precision; a
-// warm one needs about one evaluation per fold.
+// A fold search gets the same budget as a bisection from the widest bracket to full precision.
 constexpr int kFoldEvaluations = 100;
-// bracketedNewton's convergence test: a Newton step of at most 2^-30 of v.
-constexpr double kConverged = 0x1p-30;
 
 } // namespace
 
@@ -40,7 +37,7 @@ void ContactSolver::setCoefficient(double a)
     if (a == a_)
         return;
     a_ = a;
-    locateFolds();
+    forgetFolds();
 }
 
 void ContactSolver::setFrictionScale(double scale)
@@ -50,30 +47,146 @@ void ContactSolver::setFrictionScale(double scale)
     const FrictionCurve friction(friction_.constants(), scale);  // may throw: before anything changes
     shape_ = updateFrictionShape(shape_, friction);
     friction_ = friction;
-    // The old folds are good places to start, but their values belong to the old curve.
-    stickTrack_.evaluated = slipTrack_.evaluated = false;
-    locateFolds();
+    table_.built = false;
+    tableRequests_ = 0;
+    forgetFolds();
 }
 
 void ContactSolver::reset()
 {
     a_ = 0.0;
-    folds_ = {};
-    stickTrack_ = slipTrack_ = {};
+    forgetFolds();
 }
 
-void ContactSolver::locateFolds()
+void ContactSolver::forgetFolds()
+{
+    // F has folds once a phi' < -1 somewhere: at the steepest point first.
+    multipleRoots_ = shape_.hasFallingPart && a_ * -shape_.steepestSlope > 1.0;
+    foldsExact_ = boundsReady_ = false;
+}
+
+void ContactSolver::buildTable() const
+{
+    FoldTable& t = table_;
+    t.built = true;
+    t.usable = false;
+    if (!shape_.hasFallingPart)
+        return;
+    constexpr int n = FoldTable::kPoints;
+    const double peak = shape_.peakVelocity, steepest = shape_.steepestVelocity;
+    // The slip side is geometric: 2^6 intervals, the ratio from six correctly rounded square roots.
+    double ratio = shape_.searchEnd / steepest;
+    for (int i = 0; i < 6; ++i)
+        ratio = std::sqrt(ratio);
+    bool monotone = true;
+    for (int k = 0; k < n; ++k) {
+        const double v = k == n - 1 ? steepest : peak + (steepest - peak) * k / (n - 1);
+        const FrictionValueWithCurvature fv = friction_.evaluateWithCurvature(v);
+        t.stickV[k] = v;
+        t.stickPhi[k] = fv.phi;
+        t.stickSlope[k] = fv.slope;
+        // The limits' bounds need F concave over the stick side ...
+        monotone = monotone && (k == 0 || t.stickSlope[k] < t.stickSlope[k - 1]) &&
+                   (k == 0 || k == n - 1 || fv.curvature < 0.0);
+    }
+    double v = steepest;
+    t.slipPoints = 0;
+    for (int k = 0; k < n; ++k, v *= ratio) {
+        const FrictionValueWithCurvature fv = friction_.evaluateWithCurvature(k == n - 1 ? shape_.searchEnd : v);
+        t.slipV[k] = k == n - 1 ? shape_.searchEnd : v;
+        t.slipPhi[k] = fv.phi;
+        t.slipSlope[k] = fv.slope;
+        // ... and convex over the slip side, as far as phi' < 0 (no fold beyond).
+        monotone = monotone && (k == 0 || (t.slipSlope[k] > t.slipSlope[k - 1] && t.slipV[k] > t.slipV[k - 1])) &&
+                   (k == 0 || fv.curvature > 0.0);
+        t.slipPoints = k + 1;
+        if (fv.slope >= 0.0)
+            break;
+    }
+    monotone = monotone && t.slipPoints >= 2 && t.slipSlope[t.slipPoints - 1] >= 0.0;
+    t.usable = monotone;
+}
+
+namespace {
+
+// A grid interval counts as holding a fold only when F' is clearly of opposite signs at its ends;
+// otherwise the fold is located outright.
+constexpr double kSlopeMargin = 1e-12;
+// The limits' bounds are widened by this, relative: far more than the rounding of F, so the
+// exactly located limit always lies between them.
+constexpr double kLimitMargin = 1e-11;
+
+// The interval [i, i+1] of a grid over which F' = 1 + a phi' changes sign (falling, or rising),
+// searched from `index`. False when there is none, or F' is too close to zero at an end.
+bool foldInterval(const double* slope, int n, double a, bool rising, int& index)
+{
+    const auto fPrime = [&](int k) { return rising ? -(1.0 + a * slope[k]) : 1.0 + a * slope[k]; };
+    int i = index < 0 ? 0 : (index > n - 2 ? n - 2 : index);
+    while (i > 0 && !(fPrime(i) > kSlopeMargin))
+        --i;
+    while (i < n - 2 && !(fPrime(i + 1) < -kSlopeMargin))
+        ++i;
+    index = i;
+    return fPrime(i) > kSlopeMargin && fPrime(i + 1) < -kSlopeMargin;
+}
+
+} // namespace
+
+void ContactSolver::prepareBounds() const
+{
+    if (foldsExact_)
+        return;  // the located folds set the bounds
+    boundsReady_ = true;
+    // A new friction law locates its folds outright for the first few coefficients: a rosin ramped
+    // every sample then never pays for a table it would use once.
+    if (!table_.built && ++tableRequests_ > kTableAfter)
+        buildTable();
+    const FoldTable& t = table_;
+    const double a = a_;
+    constexpr int n = FoldTable::kPoints;
+    if (!t.built || !t.usable || !foldInterval(t.stickSlope.data(), n, a, false, stickIndex_) ||
+        !foldInterval(t.slipSlope.data(), t.slipPoints, a, true, slipIndex_)) {
+        exactFolds();
+        return;
+    }
+    const auto widen = [](double x, double sign) { return x + sign * kLimitMargin * std::fabs(x); };
+    // Stick side: F concave, its maximum (the stick limit) in [v_i, v_i+1]: above both ends, below
+    // both tangents.
+    {
+        const int i = stickIndex_;
+        const double v0 = t.stickV[i], v1 = t.stickV[i + 1];
+        const double f0 = v0 + a * t.stickPhi[i], f1 = v1 + a * t.stickPhi[i + 1];
+        const double d0 = 1.0 + a * t.stickSlope[i], d1 = 1.0 + a * t.stickSlope[i + 1];
+        bounds_.stickInner = v0;
+        bounds_.stickLimitLow = widen(f0 > f1 ? f0 : f1, -1.0);
+        const double t0 = f0 + d0 * (v1 - v0), t1 = f1 + d1 * (v0 - v1);
+        bounds_.stickLimitHigh = widen(t0 < t1 ? t0 : t1, 1.0);
+    }
+    // Slip side: F convex, its minimum (the slip limit) in [v_j, v_j+1]: below both ends, above
+    // both tangents.
+    {
+        const int j = slipIndex_;
+        const double v0 = t.slipV[j], v1 = t.slipV[j + 1];
+        const double f0 = v0 + a * t.slipPhi[j], f1 = v1 + a * t.slipPhi[j + 1];
+        const double d0 = 1.0 + a * t.slipSlope[j], d1 = 1.0 + a * t.slipSlope[j + 1];
+        bounds_.slipInner = v1;
+        bounds_.slipLimitHigh = widen(f0 < f1 ? f0 : f1, 1.0);
+        const double t0 = f0 + d0 * (v1 - v0), t1 = f1 + d1 * (v0 - v1);
+        bounds_.slipLimitLow = widen(t0 > t1 ? t0 : t1, -1.0);
+    }
+}
+
+void ContactSolver::locateFolds() const
 {
     folds_ = {};
-    if (!shape_.hasFallingPart || a_ * -shape_.steepestSlope <= 1.0) {
-        stickTrack_ = slipTrack_ = {};
+    foldsExact_ = boundsReady_ = true;
+    bounds_ = {};
+    if (!multipleRoots_)
         return;  // F is monotone: one root for every v*
-    }
     // The folds are the roots of F'(v) = 1 + a phi'(v). phi' falls from 0 at the peak to its
     // minimum at the steepest point (the stick edge lies between), then rises towards 0 (the slip
     // edge lies beyond).
     const double a = a_;
-    const double peak = shape_.peakVelocity, steepest = shape_.steepestVelocity;
     double end = shape_.searchEnd;
     if (!(1.0 + a * shape_.searchEndSlope > 0.0)) {
         // F' is still negative where the shape's scan ended (a friction law that falls very
@@ -81,59 +194,37 @@ void ContactSolver::locateFolds()
         for (int i = 0; i < 64 && !(1.0 + a * friction_.evaluate(end).slope > 0.0); ++i)
             end *= 2.0;
     }
-    if (stickTrack_.evaluated && slipTrack_.evaluated) {
-        // The common case, a force that moved a little: a Newton step for each fold from its last
-        // point, one evaluation there, and a step small enough to have converged. These are the
-        // first steps the search in locateFold takes, bit for bit, written out side by side so
-        // that the two independent chains overlap.
-        const double stick = stickTrack_.v + stickTrack_.step(a), slip = slipTrack_.v + slipTrack_.step(a);
-        if (stick > peak && stick < steepest && slip > steepest && slip < end) {
-            stickTrack_.evaluate(friction_, stick);
-            slipTrack_.evaluate(friction_, slip);
-            const double stickStep = stickTrack_.step(a), slipStep = slipTrack_.step(a);
-            if (stickTrack_.curvature < 0.0 && std::fabs(stickStep) <= kConverged * stick && slipTrack_.curvature > 0.0 &&
-                std::fabs(slipStep) <= kConverged * slip) {
-                folds_.stickEdge = stick + stickStep;
-                folds_.slipEdge = slip + slipStep;
-                folds_.stickLimit = stickTrack_.limit(a, folds_.stickEdge);
-                folds_.slipLimit = slipTrack_.limit(a, folds_.slipEdge);
-                folds_.multipleRoots = true;
-                return;
-            }
-        }
-    }
-    folds_.stickEdge = locateFold(stickTrack_, peak, steepest, false);
-    folds_.slipEdge = locateFold(slipTrack_, steepest, end, true);
-    folds_.stickLimit = stickTrack_.limit(a, folds_.stickEdge);
-    folds_.slipLimit = slipTrack_.limit(a, folds_.slipEdge);
+    folds_.stickEdge = locateFold(shape_.peakVelocity, shape_.steepestVelocity, false, folds_.stickLimit);
+    folds_.slipEdge = locateFold(shape_.steepestVelocity, end, true, folds_.slipLimit);
     folds_.multipleRoots = true;
+    bounds_ = {folds_.stickEdge, folds_.stickLimit, folds_.stickLimit,
+               folds_.slipEdge, folds_.slipLimit, folds_.slipLimit};
 }
 
-// One fold: the root of F' on [lo, hi], which F' crosses rising or falling.
-double ContactSolver::locateFold(FoldTrack& track, double lo, double hi, bool rising) const
+// One fold: the root of F' on [lo, hi], which F' crosses rising or falling, by bracketed Newton
+// from the middle of the falling part or twice the steepest point on the rising one, and the
+// limit F there.
+double ContactSolver::locateFold(double lo, double hi, bool rising, double& limit) const
 {
-    // Warm, the first point is a Newton step from the last point evaluated, whose slope and
-    // curvature are known: for a force that moved a little the search then needs one evaluation.
-    // After a new friction scale, the old fold. Cold, the middle of the falling part, or twice the
-    // steepest point on the rising one.
     const double a = a_;
-    double start = rising ? 2.0 * lo : 0.5 * (lo + hi);
-    if (track.evaluated)
-        start = track.v + track.step(a);
-    else if (track.placed)
-        start = track.v;
+    FrictionValueWithCurvature last{};
+    double at = 0.0;
     const BracketedRoot r = bracketedNewton(
         [&](double v) {
-            track.evaluate(friction_, v);
-            return NewtonPoint{1.0 + a * track.slope, a * track.curvature};
+            last = friction_.evaluateWithCurvature(v);
+            at = v;
+            return NewtonPoint{1.0 + a * last.slope, a * last.curvature};
         },
-        lo, hi, start, rising, kFoldEvaluations);
+        lo, hi, rising ? 2.0 * lo : 0.5 * (lo + hi), rising, kFoldEvaluations);
+    // F(fold) from F and F' at the last point: F' = 0 at the fold, so this first-order step is
+    // exact to second order in a distance already below 2^-30 of v.
+    limit = at + a * last.phi + (1.0 + a * last.slope) * (r.root - at);
     return r.root;
 }
 
 ContactPhase ContactSolver::phaseOf(double v) const
 {
-    const double stickEdge = folds_.multipleRoots ? folds_.stickEdge : shape_.peakVelocity;
+    const double stickEdge = multipleRoots_ ? exactFolds().stickEdge : shape_.peakVelocity;
     if (std::fabs(v) <= stickEdge)
         return ContactPhase::Stick;
     return v > 0.0 ? ContactPhase::SlipPositive : ContactPhase::SlipNegative;
@@ -141,11 +232,11 @@ ContactPhase ContactSolver::phaseOf(double v) const
 
 bool ContactSolver::solveOnBranch(double vStar, ContactPhase branch, double guess, ContactSolution& out) const
 {
-    if (!folds_.multipleRoots) {
+    const ContactFolds& f = exactFolds();
+    if (!f.multipleRoots) {
         out = solve(vStar, branch, guess);
         return out.phase == branch;
     }
-    const ContactFolds& f = folds_;
     switch (branch) {
     case ContactPhase::Stick:
         if (std::fabs(vStar) > f.stickLimit)

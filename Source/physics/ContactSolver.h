@@ -10,6 +10,7 @@
 // whenever a Newton step would leave it, and a hard iteration cap: the result is always a finite
 // point of the bracket, whatever the inputs. No allocation, no I/O: safe on the audio thread.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -65,20 +66,24 @@ public:
     // From a shape located before (cheap). Throws std::invalid_argument unless shape.describes(friction).
     ContactSolver(const FrictionCurve& friction, const FrictionShape& shape, const ContactSolverSettings& settings = {});
 
-    // a = Gamma k F_N / (2 rho A h), >= 0. Folds are recomputed only when a changes, by Newton's
-    // method from the folds at the previous a (about one friction evaluation per fold for the
-    // small change of a force that moves every sample). So the folds, and through them the roots,
-    // depend to rounding on the path a took since the last reset(), not only on a: deterministic,
-    // and a fresh or reset solver computes them from a alone.
+    // a = Gamma k F_N / (2 rho A h), >= 0. Cheap enough to call every sample: the folds are not
+    // located here. A table of phi and phi' over the falling part (FoldTable, built once per
+    // friction scale) brackets each fold between two grid points, and the bounds that follow from
+    // F's concavity (stick side) and convexity (slip side) settle the branch choice and the solve's
+    // bracket for almost every v*. Only when v* falls between the bounds, or a Newton step between
+    // a grid point and the fold, is the fold itself located, by the cold bracketed Newton search,
+    // from a alone. So every result is the one the exactly located folds would give, bit for bit,
+    // and depends on a alone, never on the path a took or on which samples needed the folds.
     void setCoefficient(double a);
-    // The "rosin" parameter: a new friction scale, the shape and folds updated from the old ones
-    // (bounded Newton, no allocation; see updateFrictionShape). Throws std::invalid_argument, with
+    // The "rosin" parameter: a new friction scale, the shape updated from the old one (bounded
+    // Newton, no allocation; see updateFrictionShape); the folds and their table follow on demand. Throws std::invalid_argument, with
     // nothing changed, for a scale FrictionCurve rejects.
     void setFrictionScale(double scale);
     // As constructed (a = 0, no fold history); the friction curve and its shape are kept.
     void reset();
     double coefficient() const { return a_; }
-    const ContactFolds& folds() const { return folds_; }
+    // The folds at the current coefficient, located now if no solve has needed them yet.
+    const ContactFolds& folds() const { return exactFolds(); }
     const FrictionCurve& friction() const { return friction_; }
     const FrictionShape& shape() const { return shape_; }
     const ContactSolverSettings& settings() const { return settings_; }
@@ -99,26 +104,40 @@ public:
             s.phase = phaseOf(vStar);
             return s;
         }
-        const ContactFolds& f = folds_;
-        if (!f.multipleRoots) {
+        if (!multipleRoots_) {
             // F(0) = 0 and F(v) >= v for v >= 0, so the root lies between 0 and v*.
             ContactSolution s = solveInBracket(vStar, vStar < 0.0 ? vStar : 0.0, vStar > 0.0 ? vStar : 0.0, guess);
             s.phase = phaseOf(s.relativeVelocity);
             return s;
         }
-        const ContactPhase phase = selectBranch(vStar, currentPhase);
+        const FoldBounds& b = bounds();
+        const ContactPhase phase = selectBranchWithin(b, vStar, currentPhase);
         if (phase != currentPhase) {
             // The branch the guess was on has no root any more: seed from the new branch instead.
             guess = phase == ContactPhase::Stick ? vStar / slope(0.0)
                                                  : vStar - a_ * friction_.constants().muC * (vStar > 0.0 ? 1.0 : -1.0);
         }
-        ContactSolution s;
-        if (phase == ContactPhase::Stick)
-            s = solveInBracket(vStar, -f.stickEdge, f.stickEdge, guess);
-        else if (phase == ContactPhase::SlipPositive)
-            s = solveInBracket(vStar, f.slipEdge, vStar > f.slipEdge ? vStar : f.slipEdge, guess);
-        else
-            s = solveInBracket(vStar, vStar < -f.slipEdge ? vStar : -f.slipEdge, -f.slipEdge, guess);
+        // The bracket's ends that are folds start at the grid point on the branch's side of the
+        // fold (inside the exact bracket) and become the fold itself only if the iteration asks.
+        const bool pending = !foldsExact_;
+        Bracket bracket;
+        if (phase == ContactPhase::Stick) {
+            bracket = {-b.stickInner, b.stickInner, pending, pending};
+        } else if (phase == ContactPhase::SlipPositive) {
+            const bool hiIsV = vStar > b.slipInner;
+            bracket = {b.slipInner, hiIsV ? vStar : b.slipInner, pending, pending && !hiIsV};
+        } else {
+            const bool loIsV = vStar < -b.slipInner;
+            bracket = {loIsV ? vStar : -b.slipInner, -b.slipInner, pending && !loIsV, pending};
+        }
+        ContactSolution s = iterateInBracket(vStar, bracket, guess, [this, phase, vStar](Bracket& r) {
+            const ContactFolds& f = exactFolds();
+            double lo, hi;
+            exactBracket(f, phase, vStar, lo, hi);
+            r.lo = r.loIsFold ? lo : r.lo;
+            r.hi = r.hiIsFold ? hi : r.hi;
+            r.loIsFold = r.hiIsFold = false;
+        });
         s.phase = phase;
         return s;
     }
@@ -127,18 +146,8 @@ public:
     // branch while it has a root, else the branch that has one. Requires folds().multipleRoots.
     ContactPhase selectBranch(double vStar, ContactPhase current) const
     {
-        const ContactFolds& f = folds_;
-        const bool stickRoot = std::fabs(vStar) <= f.stickLimit;
-        switch (current) {
-        case ContactPhase::Stick:
-            return stickRoot ? ContactPhase::Stick : (vStar > 0.0 ? ContactPhase::SlipPositive : ContactPhase::SlipNegative);
-        case ContactPhase::SlipPositive:
-            return vStar >= f.slipLimit ? ContactPhase::SlipPositive
-                                        : (stickRoot ? ContactPhase::Stick : ContactPhase::SlipNegative);
-        default:
-            return vStar <= -f.slipLimit ? ContactPhase::SlipNegative
-                                         : (stickRoot ? ContactPhase::Stick : ContactPhase::SlipPositive);
-        }
+        exactFolds();
+        return selectBranchWithin(bounds_, vStar, current);
     }
 
     // Halley's method (cubic convergence; phi'' costs no extra transcendental call) confined to
@@ -147,9 +156,110 @@ public:
     // a finite point of the bracket.
     ContactSolution solveInBracket(double vStar, double lo, double hi, double guess) const
     {
+        return iterateInBracket(vStar, Bracket{lo, hi, false, false}, guess, [](Bracket&) {});
+    }
+
+    // The root on one named branch, or false when that branch has none (used by tests).
+    bool solveOnBranch(double vStar, ContactPhase branch, double guess, ContactSolution& out) const;
+
+    // F'(v) = 1 + a phi'(v).
+    double slope(double v) const { return 1.0 + a_ * friction_.evaluate(v).slope; }
+
+private:
+    // A bracket whose ends may still stand in for a fold: then the end is a grid point on the
+    // branch's side of it, and resolve() replaces it with the fold itself.
+    struct Bracket {
+        double lo, hi;
+        bool loIsFold, hiIsFold;
+    };
+
+    // Where the folds lie, as far as the table tells without locating them: each edge's grid point
+    // on its branch's side, and bounds on each limit (widened by far more than rounding). Once the
+    // folds are located, the exact values with both bounds equal.
+    struct FoldBounds {
+        double stickInner = 0.0;       // <= stickEdge
+        double stickLimitLow = 0.0;    // <= stickLimit
+        double stickLimitHigh = 0.0;   // >= stickLimit
+        double slipInner = 0.0;        // >= slipEdge
+        double slipLimitLow = 0.0;     // <= slipLimit
+        double slipLimitHigh = 0.0;    // >= slipLimit
+    };
+
+    // phi and phi' on a grid over each fold's range: from the peak to the steepest point (where the
+    // stick fold lies, F concave) and geometrically from there towards the shape's search end, up
+    // to the first point where phi' >= 0 (the slip fold lies below it, F convex there). Built once
+    // per friction law, on the first solves that can use it.
+    struct FoldTable {
+        static constexpr int kPoints = 65;  // 2^6 intervals
+        bool built = false;
+        bool usable = false;  // phi' strictly monotone and phi'' of one sign on each side
+        int slipPoints = 0;
+        std::array<double, kPoints> stickV{}, stickPhi{}, stickSlope{};
+        std::array<double, kPoints> slipV{}, slipPhi{}, slipSlope{};
+    };
+
+    // Which branch continues `current` for this v*, deciding from the bounds where they suffice.
+    ContactPhase selectBranchWithin(const FoldBounds& b, double vStar, ContactPhase current) const
+    {
+        const auto stickRoot = [&] {
+            const double x = std::fabs(vStar);
+            if (x <= b.stickLimitLow)
+                return true;
+            if (x > b.stickLimitHigh)
+                return false;
+            return x <= exactFolds().stickLimit;
+        };
+        const auto slipRoot = [&](double x) {  // x = v* on the positive slip branch, -v* on the negative
+            if (x >= b.slipLimitHigh)
+                return true;
+            if (x < b.slipLimitLow)
+                return false;
+            return x >= exactFolds().slipLimit;
+        };
+        switch (current) {
+        case ContactPhase::Stick:
+            return stickRoot() ? ContactPhase::Stick : (vStar > 0.0 ? ContactPhase::SlipPositive : ContactPhase::SlipNegative);
+        case ContactPhase::SlipPositive:
+            return slipRoot(vStar) ? ContactPhase::SlipPositive
+                                   : (stickRoot() ? ContactPhase::Stick : ContactPhase::SlipNegative);
+        default:
+            return slipRoot(-vStar) ? ContactPhase::SlipNegative
+                                    : (stickRoot() ? ContactPhase::Stick : ContactPhase::SlipPositive);
+        }
+    }
+
+    // The bracket of a branch's root with the folds located.
+    static void exactBracket(const ContactFolds& f, ContactPhase phase, double vStar, double& lo, double& hi)
+    {
+        if (phase == ContactPhase::Stick) {
+            lo = -f.stickEdge;
+            hi = f.stickEdge;
+        } else if (phase == ContactPhase::SlipPositive) {
+            lo = f.slipEdge;
+            hi = vStar > f.slipEdge ? vStar : f.slipEdge;
+        } else {
+            lo = vStar < -f.slipEdge ? vStar : -f.slipEdge;
+            hi = -f.slipEdge;
+        }
+    }
+
+    // Halley's method (cubic convergence; phi'' costs no extra transcendental call) confined to
+    // [lo, hi] on one monotone branch. Invariant: g(lo) <= 0 <= g(hi), g(v) = v + a phi(v) - v*.
+    // A step that would leave the bracket falls back to Newton, then to bisection. Always returns
+    // a finite point of the bracket. An end that stands in for a fold is inside the exact bracket,
+    // so a point inside it is inside the exact one; only a guess or a step outside it, or a
+    // bisection, needs the fold, and then resolve(bracket) puts it in: every iterate is the one the
+    // exact bracket gives.
+    template <class Resolve>
+    ContactSolution iterateInBracket(double vStar, Bracket b, double guess, Resolve&& resolve) const
+    {
         ContactSolution s;
+        if (!(std::isfinite(guess) && guess >= b.lo && guess <= b.hi) && (b.loIsFold || b.hiIsFold))
+            resolve(b);
+        double lo = b.lo, hi = b.hi;
         // (Ternaries, not std::fmin/fmax: without fast-math those are library calls.)
         double v = std::isfinite(guess) ? (guess < lo ? lo : (guess > hi ? hi : guess)) : 0.5 * (lo + hi);
+        bool loIsFold = b.loIsFold, hiIsFold = b.hiIsFold;
         int iteration = 0;
         for (;;) {
             ++iteration;
@@ -165,6 +275,8 @@ public:
             const bool below = g < 0.0;
             lo = below ? v : lo;
             hi = below ? hi : v;
+            loIsFold = below ? false : loIsFold;
+            hiIsFold = below ? hiIsFold : false;
             // Halley: v - 2 g g' / (2 g'^2 - g g''), one division. Take it only while the curvature
             // term is modest (|g g''| < g'^2): near a fold g' -> 0 and the Halley step shrinks towards
             // zero, which would read as convergence; there the Newton step overshoots the bracket
@@ -177,8 +289,17 @@ public:
             double next = v - numerator / denominator;
             bool bisection = false;
             if (!(gSlope > 0.0) || !(next > lo && next < hi)) [[unlikely]] {
-                next = 0.5 * (lo + hi);
-                s.bisected = bisection = true;
+                if (loIsFold || hiIsFold) {
+                    Bracket r{lo, hi, loIsFold, hiIsFold};
+                    resolve(r);
+                    lo = r.lo;
+                    hi = r.hi;
+                    loIsFold = hiIsFold = false;
+                }
+                if (!(gSlope > 0.0) || !(next > lo && next < hi)) {
+                    next = 0.5 * (lo + hi);
+                    s.bisected = bisection = true;
+                }
             }
             const double step = std::fabs(next - v);
             const bool converged = bisection ? hi - lo <= settings_.newtonStepTolerance
@@ -197,39 +318,40 @@ public:
         return s;
     }
 
-    // The root on one named branch, or false when that branch has none (used by tests).
-    bool solveOnBranch(double vStar, ContactPhase branch, double guess, ContactSolution& out) const;
-
-    // F'(v) = 1 + a phi'(v).
-    double slope(double v) const { return 1.0 + a_ * friction_.evaluate(v).slope; }
-
-private:
-    // The last point evaluated in the search for one fold: where the next search starts.
-    struct FoldTrack {
-        bool placed = false;     // v is a fold of a previous a (or of the previous friction curve)
-        bool evaluated = false;  // phi, slope and curvature are this curve's values at v
-        double v = 0.0, phi = 0.0, slope = 0.0, curvature = 0.0;
-
-        void evaluate(const FrictionCurve& friction, double at)
-        {
-            const FrictionValueWithCurvature fv = friction.evaluateWithCurvature(at);
-            *this = {true, true, at, fv.phi, fv.slope, fv.curvature};
-        }
-        // Newton's step from v towards the root of F' = 1 + a phi' (F'' = a phi'').
-        double step(double a) const { return -(1.0 + a * slope) / (a * curvature); }
-        // F(fold) from F and F' at v: F' = 0 at the fold, so this first-order step is exact to
-        // second order in a distance that is already below 2^-30 of v.
-        double limit(double a, double fold) const { return v + a * phi + (1.0 + a * slope) * (fold - v); }
-    };
-    void locateFolds();
-    double locateFold(FoldTrack& track, double lo, double hi, bool rising) const;
+    // The bounds at the current coefficient (from the table, or the located folds).
+    const FoldBounds& bounds() const
+    {
+        if (!boundsReady_)
+            prepareBounds();
+        return bounds_;
+    }
+    void prepareBounds() const;
+    // Locates the folds at the current coefficient from a alone (cold bracketed Newton), once.
+    const ContactFolds& exactFolds() const
+    {
+        if (!foldsExact_)
+            locateFolds();
+        return folds_;
+    }
+    void locateFolds() const;
+    double locateFold(double lo, double hi, bool rising, double& limit) const;
+    void buildTable() const;
+    void forgetFolds();
 
     FrictionCurve friction_;
     ContactSolverSettings settings_;
     FrictionShape shape_;
     double a_ = -1.0;
-    ContactFolds folds_;
-    FoldTrack stickTrack_, slipTrack_;
+    bool multipleRoots_ = false;
+    // Located on demand (const solves may need them): caches of values that depend on the friction
+    // law and a alone. So a solver is not to be shared between threads, const or not.
+    mutable bool foldsExact_ = false, boundsReady_ = false;
+    mutable ContactFolds folds_;
+    mutable FoldBounds bounds_;
+    mutable FoldTable table_;
+    mutable int stickIndex_ = 0, slipIndex_ = 0;  // where the last bounds were found: the next search starts there
+    mutable int tableRequests_ = 0;               // coefficients that asked for bounds under this friction law
+    static constexpr int kTableAfter = 2;
 };
 
 } // namespace arco
