@@ -12,5 +12,21 @@ target_include_directories(arco_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(arco_cli PUBLIC arco_experiments PkgConfig::SNDFILE CLI11::CLI11 nlohmann_json::nlohmann_json PNG::PNG
                       PkgConfig::RTAUDIO PkgConfig::RTMIDI)
 
+# STK (libstk-dev) for `arco bench` only: its waveguide Bowed is timed beside the string. Optional,
+# so that a machine without it still builds (the bench then says STK was not built in).
+find_path(ARCO_STK_INCLUDE stk/Bowed.h)
+find_library(ARCO_STK_LIBRARY stk)
+if(ARCO_STK_INCLUDE AND ARCO_STK_LIBRARY)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/commands/BenchStk.cpp PROPERTIES
+                              COMPILE_DEFINITIONS ARCO_HAVE_STK)
+  if(NOT ARCO_STK_INCLUDE IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)
+    # (Never -I/usr/include: it would break the standard library's #include_next.)
+    set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/commands/BenchStk.cpp PROPERTIES
+                                INCLUDE_DIRECTORIES ${ARCO_STK_INCLUDE})
+  endif()
+  target_link_libraries(arco_cli PRIVATE ${ARCO_STK_LIBRARY})
+  message(STATUS "arco bench: STK found (${ARCO_STK_LIBRARY}), Bowed is timed beside the string")
+endif()
+
 add_executable(arco main.cpp)
 target_link_libraries(arco PRIVATE arco_cli Threads::Threads)

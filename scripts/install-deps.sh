@@ -17,6 +17,7 @@ packages=(
   librtaudio-dev       # arco play: the audio device
   librtmidi-dev        # arco play --midi-in: MIDI input
   libasound2-dev       # the tests' ALSA control plugin (arco play on the null device, no sound card)
+  libstk-dev           # arco bench only: STK's waveguide Bowed, timed beside the string
   # The plugin (Plugin/; -DARCO_BUILD_PLUGIN=OFF builds without it): Debian's JUCE 7.0.5 (its
   # juceaide ships in juce-modules-source), the X11 and FreeType headers JUCE builds against (ALSA
   # above), and, for the headless editor tests, Xvfb and a font.

@@ -13,6 +13,7 @@
 
 #include "commands/BenchInstrument.h"
 #include "commands/BenchRender.h"
+#include "commands/BenchStk.h"
 #include "commands/Commands.h"
 #include "experiments/ArchitectureCost.h"
 #include "experiments/CapacityExperiment.h"
@@ -330,6 +331,13 @@ int runBench(const BenchOptions& o)
     if (!o.json)
         std::fprintf(stderr, "bench: the instrument, four strings at 48 kHz...\n");
     const InstrumentBench instrument = benchInstrument();
+    if (!o.json)
+        std::fprintf(stderr, "bench: one string bowed, lifted and ringing, idle...\n");
+    const StringCost stringCost = benchStringCost();
+    if (!o.json)
+        std::fprintf(stderr, "bench: STK's Bowed on the A string's note...\n");
+    const StkBench stk = benchStkBowed(openString("A").f0, 48000.0, o.samples, o.repeats);
+    const double stkRatio = stk.samplesPerCpuSecond > 0.0 ? held.samplesPerCpuSecond / stk.samplesPerCpuSecond : 0.0;
     double boardSeconds = 0.0;
     if (o.board) {
         if (!o.json)
@@ -342,12 +350,16 @@ int runBench(const BenchOptions& o)
             std::fprintf(stderr, "bench: render the demo phrase...\n");
         render = benchRender(o.repeats);
     }
-    constexpr double kStkBowed = 2.9e7;  // STK 4.6.2 waveguide Bowed on these machines (issue anchor)
     if (o.json) {
         nlohmann::json j;
         j["samples_per_run"] = samples;
         j["repeats"] = o.repeats;
-        j["anchor_stk_bowed_samples_per_s"] = kStkBowed;
+        j["stk"] = {{"available", stk.available},
+                    {"bowed_samples_per_cpu_second", stk.samplesPerCpuSecond},
+                    {"note_hz", stk.noteHz},
+                    {"sample_rate_hz", stk.sampleRate},
+                    {"a_string_over_stk", stkRatio},
+                    {"target_ratio", 0.5}};
         for (const auto& r : results)
             j["strings"].push_back({{"string", std::string(1, r.name)},
                                     {"sample_rate_hz", r.sampleRate},
@@ -400,7 +412,11 @@ int runBench(const BenchOptions& o)
                            {"block_mean_us", instrument.blockMeanMicroseconds},
                            {"block_max_us", instrument.blockMaxMicroseconds},
                            {"block_budget_us", instrument.blockBudgetMicroseconds},
-                           {"target_realtime_factor", 200.0}};
+                           {"load_average_1min", instrument.loadAverage},
+                           {"target_realtime_factor", 200.0},
+                           {"bowed_string_cpu_ms_per_s", stringCost.bowedMsPerSecond},
+                           {"lifted_string_cpu_ms_per_s", stringCost.liftedMsPerSecond},
+                           {"idle_cpu_ms_per_s", stringCost.idleMsPerSecond}};
         std::printf("%s\n", j.dump(2).c_str());
         return 0;
     }
@@ -410,8 +426,12 @@ int runBench(const BenchOptions& o)
     for (const auto& r : results)
         std::printf("%-6c %10.1f %16.4g %12.1f %12.3f %8.4f\n", r.name, r.sampleRate, r.samplesPerCpuSecond,
                     r.realTimeFactor, r.iterationsPerSolve, r.stickFraction);
-    std::printf("anchor: STK 4.6.2 waveguide Bowed ~%.2g samples/s; target on A: >= %.2g (600x real time at 48 kHz)\n",
-                kStkBowed, kStkBowed);
+    if (stk.available)
+        std::printf("STK's waveguide Bowed (A4, 48 kHz), same run: %.4g samples/cpu-s; the A string runs at %.2fx "
+                    "its pace (target >= 0.5)\n",
+                    stk.samplesPerCpuSecond, stkRatio);
+    else
+        std::printf("STK's Bowed: not built in (install libstk-dev and reconfigure)\n");
     std::printf("force changing every sample (A, 0.5 -> 2 N over the run): %.0f ns/sample against %.0f ns/sample "
                 "held at 1.5 N (%.2fx)\n",
                 1e9 / ramp.samplesPerCpuSecond, 1e9 / held.samplesPerCpuSecond,
@@ -443,9 +463,12 @@ int runBench(const BenchOptions& o)
         std::printf("reproduce board wall time: run 'arco bench --board' (about 7 minutes at 20 seeds)\n");
     std::printf("instrument (four strings sounding at 48 kHz, 64-sample blocks, GRU, resampling, body, meters): "
                 "%.1fx real time on one core (target >= 200); block mean %.1f us, 99.9th percentile %.1f us, "
-                "max %.1f us, of a %.0f us block\n",
+                "max %.1f us, of a %.0f us block (machine load %.2f)\n",
                 instrument.realtimeFactor, instrument.blockMeanMicroseconds, instrument.blockP999Microseconds,
-                instrument.blockMaxMicroseconds, instrument.blockBudgetMicroseconds);
+                instrument.blockMaxMicroseconds, instrument.blockBudgetMicroseconds, instrument.loadAverage);
+    std::printf("one string (A4), CPU ms per second of audio, whole instrument: bowed %.2f, lifted and ringing %.2f, "
+                "nothing sounding %.2f\n",
+                stringCost.bowedMsPerSecond, stringCost.liftedMsPerSecond, stringCost.idleMsPerSecond);
     if (!o.skipRender)
         std::printf("render_realtime_factor %.1f (demo phrase, %.1f s, with its WAV written; the instrument alone: %.1fx)\n",
                     render.renderRealtimeFactor, render.audioSeconds, render.instrumentRealtimeFactor);

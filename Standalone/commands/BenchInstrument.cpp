@@ -4,13 +4,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
 #include <vector>
 
 #include "instrument/Instrument.h"
 
 namespace arco::cli {
-
-namespace {
 
 double threadCpuNow()
 {
@@ -18,8 +19,6 @@ double threadCpuNow()
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
     return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
-
-} // namespace
 
 InstrumentBench benchInstrument(double seconds)
 {
@@ -56,7 +55,51 @@ InstrumentBench benchInstrument(double seconds)
     result.blockP999Microseconds = times[static_cast<std::size_t>(0.999 * static_cast<double>(times.size() - 1))];
     result.blockMaxMicroseconds = times.back();
     result.blockBudgetMicroseconds = 1e6 * kBlock / kRate;
+    result.loadAverage = machineLoad();
     return result;
+}
+
+double machineLoad()
+{
+    std::ifstream in("/proc/loadavg");
+    double load = std::numeric_limits<double>::quiet_NaN();
+    if (!(in >> load))
+        return std::numeric_limits<double>::quiet_NaN();
+    return load;
+}
+
+StringCost benchStringCost(double seconds)
+{
+    constexpr double kRate = 48000.0;
+    constexpr int kBlock = 64;
+    std::vector<float> out(kBlock);
+    // CPU ms per audio second over `duration` s of blocks, after `events` at the first block.
+    const auto run = [&](Instrument& instrument, double duration, std::span<const InstrumentEvent> events) {
+        const auto blocks = static_cast<long>(duration * kRate / kBlock);
+        const double start = threadCpuNow();
+        for (long b = 0; b < blocks; ++b) {
+            instrument.process(out.data(), kBlock, b == 0 ? events : std::span<const InstrumentEvent>{});
+            StepReport r;
+            while (instrument.stepReports().pop(r)) {
+            }
+        }
+        return 1e3 * (threadCpuNow() - start) / (static_cast<double>(blocks * kBlock) / kRate);
+    };
+    StringCost cost;
+    {
+        Instrument idle;
+        idle.prepare(kRate, kBlock);
+        cost.idleMsPerSecond = run(idle, seconds, {});
+    }
+    Instrument instrument;
+    instrument.prepare(kRate, kBlock);
+    const InstrumentEvent on[] = {{0, EventType::NoteOn, 69, 0.7}};
+    const InstrumentEvent off[] = {{0, EventType::NoteOff, 69, 0.0}};
+    run(instrument, 0.5, on);  // the attack
+    cost.bowedMsPerSecond = run(instrument, seconds, {});
+    run(instrument, 0.1, off);  // the lift (40 ms release)
+    cost.liftedMsPerSecond = run(instrument, seconds, {});
+    return cost;
 }
 
 } // namespace arco::cli

@@ -12,8 +12,25 @@ struct InstrumentBench {
     double blockP999Microseconds = 0.0;  // 99.9th percentile of one 64-sample block
     double blockMaxMicroseconds = 0.0;
     double blockBudgetMicroseconds = 0.0;  // the block's own length
+    double loadAverage = 0.0;        // the machine's 1-minute load when the blocks were timed
 };
 
 InstrumentBench benchInstrument(double seconds = 12.0);
+
+// One string's cost, in CPU milliseconds per second of audio (the whole instrument, one string
+// busy, the other three at rest): bowed, and lifted and ringing down after the bow left it.
+struct StringCost {
+    double bowedMsPerSecond = 0.0;
+    double liftedMsPerSecond = 0.0;   // from 0.1 s after the lift, for `seconds`
+    double idleMsPerSecond = 0.0;     // nothing sounding
+};
+
+StringCost benchStringCost(double seconds = 3.0);
+
+// This thread's CPU time, s.
+double threadCpuNow();
+
+// The machine's 1-minute load average (/proc/loadavg), NaN where there is none.
+double machineLoad();
 
 } // namespace arco::cli
