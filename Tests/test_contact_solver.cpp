@@ -194,8 +194,12 @@ TEST_CASE("a solve that finds the folds from the table gives the root the locate
     // other locates them only when the table's bounds cannot decide. A sweep of v* through both
     // limits, at forces moving every step, from every phase: every root, phase and iteration
     // count must agree exactly, including those right at the table's bounds.
-    // (The table is built after the first few coefficients of a friction law, so most steps use it.)
     ContactSolver lazy{FrictionCurve{}}, located{FrictionCurve{}};
+    // The table is built by the first few solves of a friction law, and kept across forces.
+    for (const double force : {1.0, 1.1, 1.2, 1.3}) {
+        lazy.setCoefficient(coefficientFor(force));
+        lazy.solve(0.0, ContactPhase::Stick, 0.0);
+    }
     int compared = 0, differing = 0;
     for (int step = 0; step < 4000; ++step) {
         const double a = coefficientFor(0.3 + 2.5 * step / 4000.0);
@@ -211,7 +215,8 @@ TEST_CASE("a solve that finds the folds from the table gives the root the locate
             for (const double vStar : {x, limit, std::nextafter(limit, 0.0), std::nextafter(limit, 1.0), -limit,
                                        limit * (1.0 + 1e-9), limit * (1.0 - 1e-9)})
                 for (const ContactPhase phase : {ContactPhase::Stick, ContactPhase::SlipPositive, ContactPhase::SlipNegative})
-                    for (const double guess : {0.0, 0.999 * f.stickEdge, 1.001 * f.slipEdge, vStar}) {
+                    for (const double guess : {0.0, 0.999 * f.stickEdge, 1.001 * f.stickEdge, -1.001 * f.stickEdge,
+                                              0.999 * f.slipEdge, 1.001 * f.slipEdge, vStar}) {
                         // A copy per solve: each starts with the folds not located.
                         const ContactSolver fresh = lazy;
                         const ContactSolution l = fresh.solve(vStar, phase, guess);
