@@ -35,7 +35,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // A timeline as text, every event exact: what a score means to the renderer.
-std::string describe(const Timeline& t)
+std::string describe(const cli::Timeline& t)
 {
     std::string out = "end " + std::to_string(t.endSample) + "\n";
     char line[128];

@@ -6,7 +6,7 @@
 #include "TempDirectory.h"
 #include "io/CsvWriter.h"
 #include "render/RenderJob.h"
-#include "render/RampSteps.h"
+#include "instrument/RampSteps.h"
 #include "render/StepStream.h"
 #include "util/SplitMix64.h"
 

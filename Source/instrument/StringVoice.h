@@ -21,18 +21,22 @@
 // on that down-bow. At each bow change it starts a fresh stroke (its state reset), with its frog
 // force rescaled so that the contact force runs on continuously. The string's motion on an up-bow
 // is the mirror image (phi is odd), so eta, slip frequency and displacement read the same.
+//
+// The control itself (string, stroke, alpha(s), analysis, features, controller, limits) is the
+// one bowing loop of control/BowingLoop, the same code the episodes run; this class is the player
+// around it: the MIDI gesture, the pitch as the string's clock, and the resampler.
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "control/BowController.h"
-#include "control/ControlLoop.h"
+#include "control/BowingLoop.h"
+#include "instrument/Intonation.h"
 #include "instrument/Meters.h"
+#include "instrument/NoteTuning.h"
 #include "instrument/Parameters.h"
 #include "instrument/StringResampler.h"
-#include "physics/BowStroke.h"
-#include "physics/BowedString.h"
 #include "util/SpscQueue.h"
 
 namespace arco {
@@ -56,6 +60,32 @@ struct VoiceControls {
     double releaseSeconds = 0.04;
     double beta = 0.1;
     StrokeModeKind strokeMode = StrokeModeKind::DownBowFromFrog;
+    // The ear and hand (instrument/Intonation.h) and the tuning the notes' targets follow.
+    double intonation = 1.0;
+    NoteTuning tuning;
+};
+
+// A note's velocity (0..1) as a scale of its bow speed and force, as expression is: the loudness
+// of a Helmholtz note follows the bow speed, and a common scale keeps the bow inside the
+// Schelleng wedge. 0.4 at velocity 0 (-8 dB), 1 at velocity 1. The controllers' strokes only: the
+// manual bow plays the parameters' force and speed.
+inline constexpr double kSoftestVelocityDynamic = 0.4;
+inline double velocityDynamic(double velocity)
+{
+    velocity = velocity < 0.0 ? 0.0 : (velocity > 1.0 ? 1.0 : velocity);
+    return kSoftestVelocityDynamic + (1.0 - kSoftestVelocityDynamic) * velocity;
+}
+
+// How a voice's bowing loop runs, chosen once when it is prepared (docs/architecture.md). The
+// defaults are the instrument's; paper() is the loop of the episodes, so that the instrument plays
+// what the tables measure: commands held for their step and a bow at speed from the first sample.
+struct VoiceBowing {
+    CommandShape commands = CommandShape::RampedPerSample;
+    UpBowFrame upBows = UpBowFrame::Mirrored;
+    bool attackRamp = true;  // false: the bow starts at its commanded speed, as an episode's does
+    bool velocityDynamic = true;  // false: velocity sets the attack only, the bow at the dynamic of expression alone
+
+    static VoiceBowing paper() { return {CommandShape::HeldPerStep, UpBowFrame::Mirrored, false, false}; }
 };
 
 class StringVoice {
@@ -70,8 +100,10 @@ public:
     StringVoice(const StringVoice&) = delete;
     StringVoice& operator=(const StringVoice&) = delete;
 
-    // Allocates the analysis buffers and the resampler. Off the audio thread.
-    void prepare(int stringIndex, double hostRate, const StringControllers& controllers, StepReportQueue* reports);
+    // Allocates the bowing loop and the resampler. Message thread (off the audio thread).
+    void prepare(int stringIndex, double hostRate, const StringControllers& controllers, StepReportQueue* reports,
+                 const VoiceBowing& bowing = {});
+    // Audio thread, as are all the methods below unless they say otherwise.
     void reset();
 
     // A note (MIDI number) on this string, at most kMaxSemitones above its open pitch; others are
@@ -84,7 +116,8 @@ public:
 
     // Pitch modulation in semitones (bend, vibrato) on top of the note. Takes effect at once.
     void setPitchOffset(double semitones);
-    void setControls(const VoiceControls& controls) { controls_ = controls; }
+    // Also retunes: the intonation's clock correction and the tuning take effect here.
+    void setControls(const VoiceControls& controls);
     // Host time of the samples being rendered, for the step reports.
     void setHostTime(double seconds) { hostTime_ = seconds; }
     void setOutputCepstrum(double cpp) { outputCpp_ = cpp; }
@@ -93,7 +126,8 @@ public:
     void render(float* out, int n);
 
     const StringMeter& meter() const { return meter_; }
-    std::span<const double> displacement() const { return string_.displacement(); }
+    // Any thread that owns the voice while it is not rendering (diagnostics and tests).
+    std::span<const double> displacement() const { return loop_.string().displacement(); }
     // Fault injection for tests: the string's state becomes NaN, as a numerical blow-up would
     // leave it. The next sample must reset the string and count it.
     void corruptStateForTesting();
@@ -104,21 +138,26 @@ public:
 
 private:
     enum class Gesture : std::uint8_t { Idle, Attack, Sustain, Lift };
+    struct BowMotion {
+        double force;     // N at the contact
+        double velocity;  // m/s, signed
+    };
 
     static float pullSample(void* self) { return static_cast<StringVoice*>(self)->nextSample(); }
     float nextSample();
+    BowMotion playGesture(const BowAtContact& commanded);
+    void changeBowAtStrokeEnd(double speed);
+    void watchRingDown(double bridgeForce);
+    float recoverFromBlowUp();
+    void reportStep();
     void startStroke(const VoiceControls& controls, double velocity);
     void startStep();
-    void finishStep();
+    void applyControls();
     BowController* controller() const;
-    // Where the controller thinks the bow is: s on a down-bow, 1 - s on an up-bow (see below).
-    double progress() const { return direction_ > 0 ? stroke_.position : 1.0 - stroke_.position; }
-    double transmissionAt(double position) const;
-    double physicalFrogForce() const;
-    void turnController();
-    BowCommands appliedTarget() const;
     void updatePitch();
     void setNote(int midiNote);
+    // Expression and the stroke's velocity together scale bow speed and force (docs/levels.md).
+    double dynamic() const { return controls_.dynamic * noteDynamic_; }
 
     // Fixed for the voice's life
     int index_ = 0;
@@ -127,11 +166,11 @@ private:
     double openRate_ = 48000.0;
     StringControllers controllers_;
     StepReportQueue* reports_ = nullptr;
-    ControlSettings settings_;
-    CommandBox box_;
-    BowedString string_;
+    VoiceBowing bowing_;
+    BowingLoop loop_;
     StringResampler resampler_;
-    std::vector<double> velocity_, displacement_;  // the analysed part of a step, sized for the highest pitch
+    Intonation intonation_;
+    double clockScale_ = 1.0;  // the intonation's factor on the string's clock
 
     // Pitch
     int note_ = -1;          // semitones above the open string
@@ -151,18 +190,8 @@ private:
     bool reversing_ = false;
     int reversalDirection_ = 1;    // the direction the bow had when the change began
     double reversalTime_ = 0.0, reversalLength_ = 0.0;
-    int direction_ = 1;
-    BowStroke stroke_;
-    BowCommands learned_;          // the controller's own commands
-    BowCommands rampFrom_, rampTo_;  // applied commands ramped over the current step
     double contactForce_ = 0.0, bowSpeed_ = 0.0;  // at the contact this sample (speed signed)
-
-    // Control step
-    int samplesPerStep_ = 1, analysedSamples_ = 1, sampleInStep_ = 0;
-    double stepRate_ = 48000.0;    // string rate at the step's start
-    double stepStartPosition_ = 0.0, stepStartProgress_ = 0.0;
-    bool stepSawReversal_ = false;
-    bool stepControlled_ = false;  // the controller is consulted at the end of this step
+    double noteDynamic_ = 1.0;     // the stroke's velocity as a scale of bow speed and force
 
     // Ring-down
     bool silent_ = true;

@@ -38,7 +38,7 @@ void checkReference(const std::filesystem::path& reference, int sampleRate, std:
     if (info.channels != channels)
         throw std::invalid_argument(name + ": " + std::to_string(info.channels) + " channels, the render has " +
                                     std::to_string(channels));
-    if (info.frames != frames)
+    if (frames >= 0 && info.frames != frames)
         throw std::invalid_argument(name + ": length " + std::to_string(info.frames) + " samples, the render's is " +
                                     std::to_string(frames));
 }

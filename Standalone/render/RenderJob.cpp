@@ -33,6 +33,10 @@ constexpr const char* kStemNames[] = {"G", "D", "A", "E"};
 
 // Writes a render to its WAVs as it comes, measures its loudness on the way, and hands the step
 // reports to the meters CSV and the figure (StepStream). Either argument may be absent.
+// The figure's waveform is gathered this much finer than drawn, so that a render whose tail ends
+// early (once the ring-down is below the floor) still fills the plot's width when re-binned.
+constexpr int kTailColumnsFactor = 8;
+
 class FileSink : public RenderSink {
 public:
     FileSink(WavStream& mix, std::array<WavStream*, kStringCount> stems, WaveformEnvelope* envelope, StepStream* steps,
@@ -247,6 +251,7 @@ RenderSettings renderSettings(const RenderJob& job)
     RenderSettings settings;
     settings.blockSize = job.blockSize;
     settings.tailSeconds = job.tailSeconds;
+    settings.tailFloorDb = job.tailFloorDb;
     settings.stems = !job.stemsDirectory.empty();
     return settings;
 }
@@ -289,7 +294,8 @@ RenderOutcome runRenderJob(const RenderJob& job)
     const Timeline& timeline = input.timeline;
     const std::string& title = input.title;
     if (!job.compare.empty())
-        checkReference(job.compare, job.sampleRate, renderLength(timeline, rate, job.tailSeconds));
+        checkReference(job.compare, job.sampleRate,
+                       std::isfinite(job.tailFloorDb) ? -1 : renderLength(timeline, rate, job.tailSeconds));
     if (!job.instrument.preset.empty())
         (void)resolvePreset(job.instrument.preset);  // refused now rather than after the instrument loads
 
@@ -377,7 +383,7 @@ RenderOutcome runRenderJob(const RenderJob& job)
     const RenderSettings settings = renderSettings(job);
     std::unique_ptr<WaveformEnvelope> envelope;
     if (png)
-        envelope = std::make_unique<WaveformEnvelope>(total, kPhraseFigureColumns);
+        envelope = std::make_unique<WaveformEnvelope>(total, kPhraseFigureColumns * kTailColumnsFactor);
     std::unique_ptr<CsvWriter> metersCsv;
     if (meters)
         metersCsv = std::make_unique<CsvWriter>(*meters, meterColumns());
@@ -419,7 +425,11 @@ RenderOutcome runRenderJob(const RenderJob& job)
     outcome.summary = steps.summary();
     outcome.controlSteps = steps.count();
     outcome.inputSeconds = static_cast<double>(timeline.endSample) / rate;
-    const double duration = static_cast<double>(total) / rate;
+    const double duration = static_cast<double>(outcome.stats.samples) / rate;
+    if (envelope)
+        envelope->shrinkTo(kPhraseFigureColumns);
+    if (!job.compare.empty())  // its length, now that the ring-down has said where the render ends
+        checkReference(job.compare, job.sampleRate, outcome.stats.samples);
 
     if (metersCsv)
         metersCsv->close();

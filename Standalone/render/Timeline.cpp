@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "io/MidiFile.h"
 
@@ -37,57 +38,6 @@ Timeline timelineFromMidi(const MidiFile& file, double sampleRate)
     if (!t.events.empty())
         t.endSample = std::max(t.endSample, t.events.back().sample);
     return t;
-}
-
-TimelineCursor::TimelineCursor(const Timeline& timeline) : timeline_(timeline), ramps_(timeline.ramps) {}
-
-void TimelineCursor::eventsInBlock(std::int64_t from, int count, std::vector<InstrumentEvent>& out, std::size_t limit)
-{
-    out.clear();
-    const std::int64_t to = from + count;
-    const auto& events = timeline_.events;
-    EventKey ramp;
-    while (out.size() < limit) {
-        const bool haveRamp = ramps_.peek(to, ramp);
-        const bool haveEvent = next_ < events.size() && events[next_].sample < to;
-        if (!haveRamp && !haveEvent)
-            break;
-        const bool takeEvent =
-            haveEvent && (!haveRamp || !(ramp < EventKey{events[next_].sample, events[next_].rank, events[next_].origin, 0}));
-        InstrumentEvent e;
-        std::int64_t sample = 0;
-        if (takeEvent) {
-            e = events[next_].event;
-            sample = events[next_].sample;
-            ++next_;
-        } else {
-            e = ramps_.pop();
-            sample = ramp.sample;
-        }
-        // An event before the block (never, for a sorted timeline walked from 0 without a limit)
-        // plays at its start.
-        if (sample < from)
-            ++late_;
-        e.offset = static_cast<int>(std::max<std::int64_t>(0, sample - from));
-        out.push_back(e);
-    }
-}
-
-std::vector<TimedEvent> allEvents(const Timeline& timeline)
-{
-    std::vector<TimedEvent> all;
-    TimelineCursor cursor(timeline);
-    std::vector<InstrumentEvent> block;
-    // Each event's offset in its block gives back its sample.
-    const std::int64_t end = timeline.endSample + 1;
-    std::int64_t from = 0;
-    while (from < end) {
-        cursor.eventsInBlock(from, 4096, block);
-        for (const InstrumentEvent& e : block)
-            all.push_back({from + e.offset, e});
-        from += 4096;
-    }
-    return all;
 }
 
 } // namespace arco::cli

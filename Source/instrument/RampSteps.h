@@ -13,7 +13,7 @@
 
 #include "instrument/InstrumentEvent.h"
 
-namespace arco::cli {
+namespace arco {
 
 struct TimelineRamp {
     std::int64_t start = 0;   // the sample of its first value (sent as an ordinary event)
@@ -72,4 +72,4 @@ private:
     std::vector<Active> heap_;
 };
 
-} // namespace arco::cli
+} // namespace arco

@@ -1,8 +1,8 @@
-#include "render/RampSteps.h"
+#include "instrument/RampSteps.h"
 
 #include <algorithm>
 
-namespace arco::cli {
+namespace arco {
 
 namespace {
 
@@ -71,4 +71,4 @@ InstrumentEvent RampCursor::pop()
     return e;
 }
 
-} // namespace arco::cli
+} // namespace arco
