@@ -122,11 +122,12 @@ TEST_CASE("a long note stays periodic through its bow changes and the approach t
 {
     Instrument instrument(shippedSetup());
     instrument.prepare(48000.0, 256);
-    // D5 held 5 s: down to the tip (about 2.1 s), a bow change, up to the frog, a bow change.
-    const std::vector<PhraseNote> notes{{74, 0.7, 0.0, 5.0}};
+    // D5 held 6.5 s: down to the tip (about 2.6 s at this velocity's bow speed), a bow change, up
+    // to the frog, a bow change.
+    const std::vector<PhraseNote> notes{{74, 0.7, 0.0, 6.5}};
     std::vector<StepReport> reports;
     const std::vector<TimedEvent> events = phraseEvents(notes);
-    std::vector<float> audio = render(instrument, events, 5.1, 256, &reports);
+    std::vector<float> audio = render(instrument, events, 6.6, 256, &reports);
     int changes = 0;
     for (std::size_t i = 1; i < reports.size(); ++i)
         changes += reports[i].direction != reports[i - 1].direction;

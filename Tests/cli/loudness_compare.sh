@@ -35,21 +35,22 @@ python3 -c "import sys; sys.exit(not (-3.01 <= $tp <= -2.999))" && pass || fail 
 out=$("$arco" render --score phrase.json -o x.wav --loudness 3 2>&1) && fail "--loudness 3 accepted" \
   || { [[ $out == *"--loudness"* ]] && pass || fail "--loudness 3: $out"; }
 
-# --compare: the same render is identical (exit 0) ...
-"$arco" render --score phrase.json -o ref.wav --quiet >/dev/null
-out=$("$arco" render --score phrase.json -o new.wav --compare ref.wav --quiet 2>&1) && status=0 || status=$?
+# --compare: the same render is identical (exit 0) ... A reference set keeps a fixed tail (--tail):
+# the default tail ends with the ring-down, so a changed phrase would also change the length.
+"$arco" render --score phrase.json -o ref.wav --tail 1.5 --quiet >/dev/null
+out=$("$arco" render --score phrase.json -o new.wav --tail 1.5 --compare ref.wav --quiet 2>&1) && status=0 || status=$?
 [[ $status == 0 && $out == *"every sample is identical"* && $out == *"max difference -inf dBFS"* ]] && pass \
   || fail "compare with itself: exit $status: $out"
 # ... a changed score differs (exit 1), naming the first differing sample ...
-out=$("$arco" render --score changed.json -o new.wav --compare ref.wav --quiet 2>&1) && status=0 || status=$?
+out=$("$arco" render --score changed.json -o new.wav --tail 1.5 --compare ref.wav --quiet 2>&1) && status=0 || status=$?
 [[ $status == 1 && $out == *"DIFFERENT"* && $out == *"first difference at sample"* ]] && pass \
   || fail "compare with a changed phrase: exit $status: $out"
-json=$("$arco" render --score changed.json -o new.wav --compare ref.wav --json --quiet) && fail "json compare exited 0" || pass
+json=$("$arco" render --score changed.json -o new.wav --tail 1.5 --compare ref.wav --json --quiet) && fail "json compare exited 0" || pass
 first=$(json_value '["compare"]["first_difference"]' <<<"$json")
 (( first >= 38400 )) && pass || fail "the change starts at 0.8 s (sample 38400), first difference at $first"
 # ... and the tolerance decides: 16-bit against a 24-bit reference differs by about -96 dBFS.
-"$arco" render --score phrase.json -o new16.wav --bit-depth 16 --compare ref.wav --quiet >/dev/null && fail "16 vs 24 bit within -100 dB" || pass
-"$arco" render --score phrase.json -o new16.wav --bit-depth 16 --compare ref.wav --tolerance-db -80 --quiet >/dev/null \
+"$arco" render --score phrase.json -o new16.wav --bit-depth 16 --tail 1.5 --compare ref.wav --quiet >/dev/null && fail "16 vs 24 bit within -100 dB" || pass
+"$arco" render --score phrase.json -o new16.wav --bit-depth 16 --tail 1.5 --compare ref.wav --tolerance-db -80 --quiet >/dev/null \
   && pass || fail "16 vs 24 bit beyond -80 dB"
 
 # References that cannot be compared are refused before rendering, naming what differs.
