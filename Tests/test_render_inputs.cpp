@@ -345,7 +345,7 @@ TEST_CASE("Score: every violin note is taken by name or number, and nothing outs
                    Catch::Contains("notes[0].note must be a violin note") && Catch::Contains(bad));
 }
 
-TEST_CASE("Score: velocities in (0, 1], and messages in the score's own terms", "[render][score]")
+TEST_CASE("Score: velocities above 0 and at most 1, and messages in the score's own terms", "[render][score]")
 {
     // 1e-10 is inside the documented (0, 1] (item 16); 0 is not.
     const Score quiet = parseScore("{" + kHead + R"("notes": [{"time": 0, "duration": 1, "note": 69, "velocity": 1e-10}]})", "s.json");

@@ -164,7 +164,7 @@ TEST_CASE("a WAV that would pass 4 GiB is written as RF64, and a plain WAV never
     CHECK(readFile(dir.path / "big.wav").substr(0, 4) == "RF64");
 }
 
-TEST_CASE("--stems refuses a symbolic link to a directory, and writes nothing through it", "[render][output-safety]")
+TEST_CASE("a stems directory (--stems) that is a symbolic link is refused, and nothing is written through it", "[render][output-safety]")
 {
     arco::testing::TempDirectory dir("stems-link");
     arco::testing::writeBytes(dir.path / "in.mid", shortNote());
