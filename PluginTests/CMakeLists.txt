@@ -16,7 +16,7 @@ juce_add_console_app(arco_plugin_host_tests PRODUCT_NAME arco_plugin_host_tests)
 target_sources(arco_plugin_host_tests PRIVATE HostTests.cpp HostBench.cpp HostMain.cpp)
 target_include_directories(arco_plugin_host_tests PRIVATE ${PROJECT_SOURCE_DIR}/Tests)
 target_link_libraries(arco_plugin_host_tests PRIVATE
-  arco_cli Catch2::Catch2
+  arco_instrument Catch2::Catch2   # the instrument and its timeline player: no command-line code
   juce::juce_audio_processors juce::juce_audio_utils juce::juce_gui_basics
   juce::juce_recommended_config_flags juce::juce_recommended_warning_flags)
 target_compile_definitions(arco_plugin_host_tests PRIVATE

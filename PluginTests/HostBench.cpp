@@ -1,7 +1,7 @@
 // The plugin's processBlock real-time factor, as a DAW sees it: the built VST3 loaded through JUCE's
 // hosting, four strings sounding (G3 D4 A4 E5 held) at 48 kHz in 64-sample blocks, editor closed,
 // thread CPU time. Beside it the instrument's own figure, `arco bench`'s instrument.realtime_factor
-// (Standalone/commands/BenchInstrument.cpp, the same scenario), measured in the same run. Each is
+// (instrument/InstrumentBench.cpp, the same scenario), measured in the same run. Each is
 // measured twice, alternately, and the better run is reported (the machine is shared).
 //
 //   arco_plugin_host_tests --bench [seconds] [--json]
@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "HostSupport.h"
-#include "commands/BenchInstrument.h"
+#include "instrument/InstrumentBench.h"
 
 namespace {
 
@@ -76,9 +76,9 @@ int runBench(int argc, char** argv)
         return 2;
     }
     PluginBench plugin;
-    arco::cli::InstrumentBench instrument;
+    arco::InstrumentBench instrument;
     for (int round = 0; round < 2; ++round) {
-        const arco::cli::InstrumentBench i = arco::cli::benchInstrument(seconds);
+        const arco::InstrumentBench i = arco::benchInstrument(seconds);
         if (i.realtimeFactor > instrument.realtimeFactor)
             instrument = i;
         const PluginBench p = benchPlugin(seconds);

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "commands/BenchInstrument.h"
+#include "instrument/InstrumentBench.h"
 #include "commands/BenchRender.h"
 #include "commands/BenchStk.h"
 #include "commands/Commands.h"

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "commands/BenchInstrument.h"
+#include "instrument/InstrumentBench.h"
 
 #ifdef ARCO_HAVE_STK
 #include <stk/Bowed.h>

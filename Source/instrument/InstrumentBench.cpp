@@ -1,4 +1,4 @@
-#include "commands/BenchInstrument.h"
+#include "instrument/InstrumentBench.h"
 
 #include <time.h>
 
@@ -11,7 +11,7 @@
 
 #include "instrument/Instrument.h"
 
-namespace arco::cli {
+namespace arco {
 
 double threadCpuNow()
 {
@@ -102,4 +102,4 @@ StringCost benchStringCost(double seconds)
     return cost;
 }
 
-} // namespace arco::cli
+} // namespace arco

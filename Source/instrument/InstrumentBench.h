@@ -1,8 +1,9 @@
 #pragma once
 // The instrument's benchmark: four strings sounding at 48 kHz in 64-sample blocks, with the GRU
 // controllers, command smoothing, resampling, body and meters all on, as a plugin would run it.
+// `arco bench` and the plugin's host bench both time it, so the plugin is measured against it.
 
-namespace arco::cli {
+namespace arco {
 
 struct InstrumentBench {
     double audioSeconds = 0.0;
@@ -33,4 +34,4 @@ double threadCpuNow();
 // The machine's 1-minute load average (/proc/loadavg), NaN where there is none.
 double machineLoad();
 
-} // namespace arco::cli
+} // namespace arco
