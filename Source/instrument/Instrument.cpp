@@ -36,11 +36,9 @@ double stringBalance(std::size_t string) { return kOpenStrings[2].impedance / kO
 // How fast a string's level into the body follows its pitch (NoteLevel).
 constexpr double kLevelSeconds = 0.01;
 // CC numbers.
-constexpr int kCcModulation = 1, kCcBreath = 2, kCcExpression = 11, kCcStringSelect = 16;
+constexpr int kCcModulation = 1, kCcBreath = 2, kCcExpression = 11;  // CC16: StringAssignment.h
 // CC1 at full scale gives this vibrato depth.
 constexpr double kModulationDepthCents = 60.0;
-// Keyswitches: C1 = auto, C#1 = G, D1 = D, D#1 = A, E1 = E (below the violin's range).
-constexpr int kKeyswitchFirst = 24;
 
 } // namespace
 
@@ -158,8 +156,8 @@ struct Instrument::Impl {
 
     void noteOn(int note, double velocity)
     {
-        if (note >= kKeyswitchFirst && note < kKeyswitchFirst + 5) {
-            parameters.set(ParameterId::StringSelect, note - kKeyswitchFirst);
+        if (isStringKeyswitch(note)) {
+            parameters.set(ParameterId::StringSelect, stringChoiceFromKeyswitch(note));
             return;
         }
         const auto choice = static_cast<StringChoice>(static_cast<int>(parameters.value(ParameterId::StringSelect)));
@@ -184,7 +182,7 @@ struct Instrument::Impl {
             parameters.set(ParameterId::Expression, value);
             break;
         case kCcStringSelect:
-            parameters.set(ParameterId::StringSelect, std::round(value * 4.0));
+            parameters.set(ParameterId::StringSelect, stringChoiceFromCc(value));
             break;
         default:
             break;

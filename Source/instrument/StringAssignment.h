@@ -3,10 +3,20 @@
 // first position would, unless a string is chosen ("sul G"), when that string plays everything at
 // or above its open pitch. Returns 0..3 (G D A E), or -1 when no string can play the note.
 
+#include <cmath>
+
 #include "instrument/Parameters.h"
 #include "physics/StringTable.h"
 
 namespace arco {
+
+// How MIDI chooses the string. Keyswitches: C1 = auto, C#1 = G, D1 = D, D#1 = A, E1 = E (below the
+// violin's range). CC16 over 0..1 steps through the same five choices.
+inline constexpr int kKeyswitchFirst = 24;
+inline constexpr int kCcStringSelect = 16;
+inline bool isStringKeyswitch(int midiNote) { return midiNote >= kKeyswitchFirst && midiNote < kKeyswitchFirst + 5; }
+inline double stringChoiceFromKeyswitch(int midiNote) { return midiNote - kKeyswitchFirst; }
+inline double stringChoiceFromCc(double value) { return std::round(value * 4.0); }
 
 inline int assignString(int midiNote, StringChoice choice)
 {

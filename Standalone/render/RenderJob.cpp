@@ -138,7 +138,6 @@ std::string seconds(double s)
 // its open pitch. Those notes are silence; the command says so instead of dropping them quietly.
 std::uint32_t unplayableNotes(const Timeline& timeline, const Instrument& instrument)
 {
-    constexpr int kKeyswitchFirst = 24, kCcStringSelect = 16;
     auto choice = static_cast<int>(instrument.parameter(ParameterId::StringSelect));
     std::uint32_t count = 0;
     for (const TimedEvent& t : timeline.events) {
@@ -146,9 +145,9 @@ std::uint32_t unplayableNotes(const Timeline& timeline, const Instrument& instru
         if (e.type == EventType::Parameter && e.number == static_cast<int>(ParameterId::StringSelect))
             choice = static_cast<int>(e.value);
         else if (e.type == EventType::ControlChange && e.number == kCcStringSelect)
-            choice = static_cast<int>(std::round(e.value * 4.0));
-        else if (e.type == EventType::NoteOn && e.number >= kKeyswitchFirst && e.number < kKeyswitchFirst + 5)
-            choice = e.number - kKeyswitchFirst;
+            choice = static_cast<int>(stringChoiceFromCc(e.value));
+        else if (e.type == EventType::NoteOn && isStringKeyswitch(e.number))
+            choice = static_cast<int>(stringChoiceFromKeyswitch(e.number));
         else if (e.type == EventType::NoteOn) {
             const int string = assignString(e.number, static_cast<StringChoice>(choice));
             if (string < 0 || e.number > kOpenStrings[static_cast<std::size_t>(string)].midiNote + StringVoice::kMaxSemitones)
