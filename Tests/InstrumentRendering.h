@@ -89,12 +89,13 @@ inline std::vector<float> render(Instrument& instrument, std::span<const TimedEv
         instrument.process(out.data() + start, n, block,
                            stems ? std::span<float* const>(stemPointers, 4) : std::span<float* const>{},
                            right ? right->data() + start : nullptr);
-        if (reports) {
-            StepReport r;
-            while (meters.pop(r))
+        // Popped even when nobody asked for them: the instrument's queue outlives this render (the
+        // tests share one instrument), and a later render asking for reports would get these first.
+        StepReport r;
+        while (meters.pop(r))
+            if (reports)
                 reports->push_back(r);
-            meters.drain();
-        }
+        meters.drain();
     }
     return out;
 }

@@ -578,6 +578,14 @@ TEST_CASE("the data-set cache is reused when it matches, regenerated when anythi
     load(otherMap, stricter);
     CHECK(what == "cache " + file.string() + " was made with other settings (control.max_bow_speed_step): regenerated");
 
+    // The instrument's fast contact solve gives other data than the paper's exact one.
+    BowedStringSetup fastString = string;
+    fastString.solver.method = ContactSolveMethod::Fast;
+    loadOrGenerate(dir, fastString, otherMap, stricter, &what);
+    CHECK(what == "cache " + file.string() + " is for another string setup (string.solver.method): regenerated");
+    load(otherMap, stricter);
+    CHECK(what == "cache " + file.string() + " is for another string setup (string.solver.method): regenerated");
+
     // Damage: truncated, then one payload byte flipped; both are caught and regenerated.
     const TrainingData good = load(otherMap, stricter);
     REQUIRE(what == "reused cache " + file.string());

@@ -68,6 +68,13 @@ void writeString(HeaderWriter& h, const BowedStringSetup& s)
     h.line("string.solver.newton_step_tolerance", s.solver.newtonStepTolerance);
     h.line("string.solver.phase_rule", static_cast<int>(s.solver.phaseRule));
     h.line("string.solver.stick_threshold", s.solver.stickThreshold);
+    // Written only for the fast solve, so that every cache made with the exact one (all of them
+    // before the fast solve existed) keeps its key; a fast-solve dataset can no longer pass for one.
+    if (s.solver.method != ContactSolveMethod::Exact) {
+        h.line("string.solver.method", static_cast<int>(s.solver.method));
+        h.line("string.solver.fast_step_tolerance", s.solver.fastStepTolerance);
+        h.line("string.solver.fast_newton_step_tolerance", s.solver.fastNewtonStepTolerance);
+    }
 }
 
 void writeSettings(HeaderWriter& h, const DatasetSettings& s)
@@ -253,7 +260,9 @@ CacheVerdict readCache(const std::string& bytes, const std::string& expectedHead
             if (k >= found.size() || keyOf(found[k]) == "payload_bytes")
                 throw Corrupt("header ends early");
             if (found[k] != expected[k]) {
-                why = mismatchReason(std::string(keyOf(expected[k])));
+                // A line only one header has (the fast solve's) is named as the difference.
+                const bool extraFound = keyOf(found[k]) != keyOf(expected[k]) && keyOf(found[k]).rfind("string.", 0) == 0;
+                why = mismatchReason(std::string(keyOf(extraFound ? found[k] : expected[k])));
                 return CacheVerdict::Mismatch;
             }
         }
