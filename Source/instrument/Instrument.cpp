@@ -101,6 +101,7 @@ struct Instrument::Impl {
                                              LeftHand(kHandSeeds[3])};
     std::array<PendingStart, kStringCount> pending{};
     std::array<bool, kStringCount> liftAfterGlide{};  // the old string of a split glide
+    std::array<int, kStringCount> fingerLiftTicks{};  // control ticks until the string's finger lifts (0: none due)
     int lastNote = -1, lastString = -1;               // the last note started, for portamento
     TripleBuffer<InstrumentMeters> meters;
     StepReportQueue reports;
@@ -227,6 +228,8 @@ struct Instrument::Impl {
             if (pending[k].note >= 0 && --pending[k].ticks <= 0)
                 startPending(k, c);
             moveFinger(k, seconds, hand, m);
+            if (fingerLiftTicks[k] > 0 && --fingerLiftTicks[k] == 0)
+                v.liftFinger();
             if (liftAfterGlide[k] && !hands[k].gliding()) {
                 v.liftBow();  // the old string of a split glide: the bow has crossed
                 liftAfterGlide[k] = false;
@@ -333,6 +336,7 @@ struct Instrument::Impl {
         }
         liftAfterGlide[k] = false;
         pending[k].note = -1;
+        scheduleFingerLifts(k);
         const MidiSettings m = midiSettings();
         midi.noteStarted(string, channel);
         const VoiceControls c = controlsFor(k, m);
@@ -373,6 +377,20 @@ struct Instrument::Impl {
         moveFinger(k, 0.0, hand, m);
         lastNote = note;
         lastString = string;
+    }
+
+    // A note starts on string k: the fingers still down on the other strings' ringing notes lift
+    // (finger_lift ms from now); k's own, if due, no longer: a new note there places its finger.
+    void scheduleFingerLifts(std::size_t k)
+    {
+        fingerLiftTicks[k] = 0;
+        const double delay = parameters.value(ParameterId::FingerLift) * 1e-3;
+        if (delay <= 0.0)
+            return;
+        const int ticks = std::max(1, static_cast<int>(std::lround(delay * rate / kControlGrid)));
+        for (std::size_t j = 0; j < voices.size(); ++j)
+            if (j != k && voices[j].ringsStopped() && fingerLiftTicks[j] == 0)
+                fingerLiftTicks[j] = ticks;
     }
 
     void startPending(std::size_t k, const VoiceControls& c)
@@ -554,6 +572,7 @@ void Instrument::reset()
         h.reset();
     s.pending.fill({});
     s.liftAfterGlide.fill(false);
+    s.fingerLiftTicks.fill(0);
     s.lastNote = s.lastString = -1;
     s.samplesDone = 0;
     s.parameters.settle();

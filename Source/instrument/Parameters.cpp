@@ -85,6 +85,11 @@ const std::array<ParameterInfo, kParameterCount> kTable{{
     // leaves the partials with a node at the bow free to ring on at the free string's pitch after
     // an attack or a bow change; the edge holds them (docs/instrument.md, "The hair ribbon").
     {P::RibbonEdge, "ribbon_edge", "Bow hair ribbon edge", "", 0, 0.5, 0.1, {}, 0.0},
+    // The left hand moves on: a stopped note left ringing on one string while the bow plays another
+    // loses its finger this long after the new note begins, and the lifting finger damps it (as a
+    // released pizzicato's). Without it the old note rings on for seconds under the new one, at
+    // another pitch (docs/instrument.md, "The finger lifts").
+    {P::FingerLift, "finger_lift", "Finger lift after a crossing", "ms", 0, 1000, 50, {}, 0.0},
 }};
 
 } // namespace

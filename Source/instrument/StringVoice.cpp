@@ -204,6 +204,14 @@ void StringVoice::liftBow()
     pendingBeta_ = 0.0;  // a lifting bow stays where it is
 }
 
+void StringVoice::liftFinger()
+{
+    if (!ringsStopped())
+        return;
+    touch_ = makeStringTouch(loop_.string().scheme(), kMutePosition, kMuteTouch * open_->impedance);
+    touch2_ = {};
+}
+
 void StringVoice::setPitchOffset(double semitones)
 {
     if (semitones == pitchOffset_)

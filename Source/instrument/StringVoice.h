@@ -141,6 +141,11 @@ public:
     // Returns true when the note (MIDI number) was held on this string.
     bool noteOff(int note);
     void liftBow();
+    // The finger leaves a stopped note that rings on with no note held, and damps it as it goes (the
+    // released pizzicato's touch). Nothing happens on an open string, a held note or a silent string.
+    void liftFinger();
+    // True while the string rings at a stopped pitch with no note held: a finger still down.
+    bool ringsStopped() const { return heldCount_ == 0 && !silent_ && stopped() && !plucked_; }
     bool holds(int note) const;
     // True while the bow is on the string with a note held: a new note here would be legato.
     bool legato() const { return heldCount_ > 0 && (gesture_ == Gesture::Attack || gesture_ == Gesture::Sustain); }
