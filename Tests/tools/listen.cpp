@@ -1,5 +1,5 @@
 // Listens to the instrument as the issue-17 checks do and prints what it hears: a chromatic scale
-// G3-E6, velocity sweeps on G3 and A4, a held note through bow changes, a four-string chord at
+// G3-E6, velocity sweeps on G3, A4, D4, C5 and E5, a held note through bow changes, a four-string chord at
 // velocity 127, the open strings' balance, the ring-down to -90 dBFS, held notes across the dynamics
 // and a held crescendo and diminuendo (swell).
 //
@@ -118,7 +118,7 @@ void chromatic(Instrument& instrument)
 void sweep(Instrument& instrument)
 {
     const std::vector<int> velocities{10, 20, 30, 40, 50, 64, 80, 90, 100, 115, 127};
-    for (int midi : {55, 69, 62, 72}) {
+    for (int midi : {55, 69, 62, 72, 76}) {  // every string: G, A, D, A stopped, E
         std::vector<PhraseNote> notes;
         double t = 0.05;
         for (int v : velocities) {
