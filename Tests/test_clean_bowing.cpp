@@ -156,24 +156,40 @@ TEST_CASE("a long note stays periodic through its bow changes and the approach t
     CHECK(measureNote(h.frames, approach).periodicShare >= kPeriodicShare);
 }
 
+// Each preset's open strings at velocity 64, from rest: every note settles within 0.2 s and the
+// four within about 100 ms on average. Measured: 30-34 ms for most presets, flautando 45 ms,
+// worn-rosin 80 ms, sul-ponticello 85 ms (its G 128 ms, worn-rosin's 153 ms: the slowest notes).
+// Flautando's old hair edge (ribbon_edge 0.05) took 192 ms on G and 118 ms on D, 104 ms on average.
+constexpr double kPresetNoteSettles = 0.2;
+constexpr double kPresetMeanSettles = 0.1;
+
 TEST_CASE("every factory preset plays clean on every string", "[clean][presets]")
 {
     Instrument instrument(shippedSetup());
     instrument.prepare(48000.0, 256);
     for (const auto& file : factoryPresetFiles(ARCO_TEST_RESOURCES)) {
         const Preset preset = loadPreset(file);
+        double settling = 0.0;
         for (const OpenString& s : kOpenStrings) {
             instrument.reset();
             applyPreset(instrument, preset);
             // The note starts once the preset's parameter ramps (50 ms) are over, as after loading it.
             const std::vector<PhraseNote> notes{{s.midiNote, 64.0 / 127.0, 0.1, 1.2}};
-            const HeardPhrase h = playAndHear(instrument, notes, {}, 1.35);
+            // Settled: periodic and within 15 c of the steady pitch, plus the vibrato the preset asks for.
+            const double vibrato = instrument.parameter(ParameterId::VibratoDepth) *
+                                   (1.0 + 0.3 * instrument.parameter(ParameterId::VibratoVariation));
+            const HeardPhrase h = playAndHear(instrument, notes, {}, 1.35, 440.0, 15.0 + vibrato);
             NoteWindow w = steadyWindow(notes.front());
             w.steadyFrom = 0.55;  // G settles in up to 0.26 s
             const NoteMeasure m = measureNote(h.frames, w);
-            INFO(preset.name << " on " << s.name << ": periodic " << m.periodicShare);
+            const double settled = h.notes.front().steady.settlingSeconds;
+            INFO(preset.name << " on " << s.name << ": periodic " << m.periodicShare << ", settles in " << settled << " s");
             CHECK(m.periodicShare >= kPeriodicShare);
+            CHECK(settled <= kPresetNoteSettles);
+            settling += settled / static_cast<double>(kOpenStrings.size());
         }
+        INFO(preset.name << ": mean settling over the four strings " << settling << " s");
+        CHECK(settling <= kPresetMeanSettles);
     }
 }
 

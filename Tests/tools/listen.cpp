@@ -3,7 +3,7 @@
 // velocity 127, the open strings' balance, the ring-down to -90 dBFS, held notes across the dynamics
 // and a held crescendo and diminuendo (swell).
 //
-//   arco_listen [chromatic|sweep|bows|chord|open|tail|dynamics|swell|all] [--preset NAME] [--set key=value]...
+//   arco_listen [chromatic|sweep|bows|chord|open|tail|dynamics|swell|all|settling|presets|bowchanges|attack] [--preset NAME] [--set key=value]...
 //
 // Numbers: cents against 12-TET (A4 = 440 Hz unless the preset tunes otherwise), the periodic
 // share of the steady frames, the attack settling time (diagnostics/NoteListening.h), the tail's
@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -341,6 +342,68 @@ void swell(Instrument& instrument)
     instrument.setParameter(ParameterId::Expression, parameterInfo(ParameterId::Expression).defaultValue);
 }
 
+// The settling battery on one string: each note at each velocity played twice, 0.3 s apart (an
+// attack from rest, then a re-bow of the still-ringing string). Never settled counts as 1.2 s.
+struct StringBattery {
+    std::vector<double> rest, rebow;   // settling, s
+    std::vector<double> cents, periodic;  // each note's steady pitch and periodic share (both attacks)
+    std::string worstRest, worstRebow, slow;
+};
+
+StringBattery playBattery(Instrument& instrument, int open, const std::vector<int>& steps, const std::vector<int>& velocities)
+{
+    StringBattery b;
+    double wr = 0.0, wb = 0.0;
+    for (int step : steps)
+        for (int v : velocities) {
+            instrument.reset();
+            const int midi = open + step;
+            const std::vector<PhraseNote> notes{{midi, v / 127.0, 0.05, 1.2}, {midi, v / 127.0, 1.55, 1.2}};
+            const HeardPhrase h = listenTo(instrument, notes);
+            const double a = h.notes[0].steady.settlingSeconds, r = h.notes[1].steady.settlingSeconds;
+            const double sa = std::isnan(a) ? 1.2 : a, sb = std::isnan(r) ? 1.2 : r;
+            b.rest.push_back(sa);
+            b.rebow.push_back(sb);
+            for (const HeardNote& n : h.notes) {
+                b.cents.push_back(n.steady.cents);
+                b.periodic.push_back(n.steady.periodicShare);
+            }
+            if (sa > 0.1 || sb > 0.1)
+                b.slow += " " + noteName(midi) + "v" + std::to_string(v) + ":" + std::to_string(std::lround(1e3 * sa)) + "/" +
+                          std::to_string(std::lround(1e3 * sb));
+            if (sa > wr) {
+                wr = sa;
+                b.worstRest = noteName(midi) + " v" + std::to_string(v);
+            }
+            if (sb > wb) {
+                wb = sb;
+                b.worstRebow = noteName(midi) + " v" + std::to_string(v);
+            }
+        }
+    return b;
+}
+
+struct SettlingSummary {
+    double mean = 0.0, worst = 0.0;
+    int over = 0, never = 0;  // over 100 ms, never settled
+};
+
+SettlingSummary summarise(const std::vector<double>& t)
+{
+    SettlingSummary s;
+    for (double x : t) {
+        s.mean += x / static_cast<double>(t.size());
+        s.worst = std::max(s.worst, x);
+        s.over += x > 0.1 ? 1 : 0;
+        s.never += x >= 1.2 ? 1 : 0;
+    }
+    return s;
+}
+
+const std::vector<int> kBatteryVelocities{10, 30, 50, 70, 90, 110, 127}, kHeldOutVelocities{20, 40, 60, 80, 100, 120};
+// Under a fifth, so every note is on the string its row names (the instrument's auto choice).
+const std::vector<int> kBatterySteps{0, 3, 6}, kHeldOutSteps{1, 2, 5};
+
 // Attack settling over a battery: on each string three notes (the open string, a minor third and a
 // tritone up; held out: a semitone, a tone and a fourth up) at
 // seven velocities, each played twice, 0.3 s apart: an attack from rest, then a re-bow of the
@@ -348,54 +411,51 @@ void swell(Instrument& instrument)
 // 100 ms (the "about 100 ms") or never settle.
 void settling(Instrument& instrument, bool heldOut)
 {
-    const std::vector<int> velocities = heldOut ? std::vector<int>{20, 40, 60, 80, 100, 120} : std::vector<int>{10, 30, 50, 70, 90, 110, 127};
-    // Under a fifth, so every note is on the string its row names (the instrument's auto choice).
-    const std::vector<int> steps = heldOut ? std::vector<int>{1, 2, 5} : std::vector<int>{0, 3, 6};
+    const std::vector<int>& velocities = heldOut ? kHeldOutVelocities : kBatteryVelocities;
+    const std::vector<int>& steps = heldOut ? kHeldOutSteps : kBatterySteps;
     std::printf("%-6s %-8s %7s %7s %6s %6s  worst notes\n", "string", "attack", "mean", "worst", ">100", "never");
     std::printf("(%s battery: notes %d, %d and %d semitones above each open string)\n", heldOut ? "held-out" : "default",
                 steps[0], steps[1], steps[2]);
     for (int open : {55, 62, 69, 76}) {
-        std::vector<double> rest, rebow;
-        std::string worstRest, worstRebow, slow;
-        double wr = 0.0, wb = 0.0;
-        for (int step : steps)
-            for (int v : velocities) {
-                instrument.reset();
-                const int midi = open + step;
-                const std::vector<PhraseNote> notes{{midi, v / 127.0, 0.05, 1.2}, {midi, v / 127.0, 1.55, 1.2}};
-                const HeardPhrase h = listenTo(instrument, notes);
-                const double a = h.notes[0].steady.settlingSeconds, b = h.notes[1].steady.settlingSeconds;
-                const double sa = std::isnan(a) ? 1.2 : a, sb = std::isnan(b) ? 1.2 : b;
-                rest.push_back(sa);
-                rebow.push_back(sb);
-                if (sa > 0.1 || sb > 0.1)
-                    slow += " " + noteName(midi) + "v" + std::to_string(v) + ":" + std::to_string(std::lround(1e3 * sa)) + "/" +
-                            std::to_string(std::lround(1e3 * sb));
-                if (sa > wr) {
-                    wr = sa;
-                    worstRest = noteName(midi) + " v" + std::to_string(v);
-                }
-                if (sb > wb) {
-                    wb = sb;
-                    worstRebow = noteName(midi) + " v" + std::to_string(v);
-                }
-            }
+        const StringBattery b = playBattery(instrument, open, steps, velocities);
         auto row = [&](const char* kind, const std::vector<double>& t, const std::string& worst) {
-            double sum = 0.0, most = 0.0;
-            int over = 0, never = 0;
-            for (double x : t) {
-                sum += x;
-                most = std::max(most, x);
-                over += x > 0.1 ? 1 : 0;
-                never += x >= 1.2 ? 1 : 0;
-            }
-            std::printf("%-6s %-8s %5.0fms %5.0fms %3d/%zu %6d  %s\n", noteName(open).substr(0, 1).c_str(), kind,
-                        1e3 * sum / static_cast<double>(t.size()), 1e3 * most, over, t.size(), never, worst.c_str());
+            const SettlingSummary s = summarise(t);
+            std::printf("%-6s %-8s %5.0fms %5.0fms %3d/%zu %6d  %s\n", noteName(open).substr(0, 1).c_str(), kind, 1e3 * s.mean,
+                        1e3 * s.worst, s.over, t.size(), s.never, worst.c_str());
         };
-        row("rest", rest, worstRest);
-        row("re-bow", rebow, worstRebow);
-        if (!slow.empty())
-            std::printf("       over 100 ms (rest/re-bow ms):%s\n", slow.c_str());
+        row("rest", b.rest, b.worstRest);
+        row("re-bow", b.rebow, b.worstRebow);
+        if (!b.slow.empty())
+            std::printf("       over 100 ms (rest/re-bow ms):%s\n", b.slow.c_str());
+    }
+    std::printf("\n");
+}
+
+// Every factory preset on every string through the settling battery (--held-out: the other one),
+// one row each: the steady pitch (mean cents of its notes against 12-TET, and the worst), the
+// lowest periodic share of any note, and the settling from rest and re-bowed (mean / worst ms, and
+// how many of the 21 attacks took over 100 ms).
+void presets(const Options& o, Instrument& instrument)
+{
+    std::printf("%-24s %-3s %7s %7s %6s %17s %17s\n", "preset", "", "cents", "worst", "per.", "rest mean/worst", "re-bow mean/worst");
+    for (const std::filesystem::path& file : factoryPresetFiles(ARCO_TEST_RESOURCES)) {
+        Options one = o;
+        one.preset = file.stem().string();
+        configure(instrument, one);
+        for (int open : {55, 62, 69, 76}) {
+            const StringBattery b = playBattery(instrument, open, o.heldOut ? kHeldOutSteps : kBatterySteps,
+                                                o.heldOut ? kHeldOutVelocities : kBatteryVelocities);
+            double cents = 0.0, worst = 0.0, periodic = 1.0;
+            for (std::size_t k = 0; k < b.cents.size(); ++k) {
+                cents += b.cents[k] / static_cast<double>(b.cents.size());
+                worst = std::max(worst, std::fabs(b.cents[k]));
+                periodic = std::min(periodic, b.periodic[k]);
+            }
+            const SettlingSummary rest = summarise(b.rest), rebow = summarise(b.rebow);
+            std::printf("%-24s %-3s %+7.1f %7.1f %6.2f %5.0f/%4.0f ms %2d %5.0f/%4.0f ms %2d\n", one.preset.c_str(),
+                        noteName(open).substr(0, 1).c_str(), cents, worst, periodic, 1e3 * rest.mean, 1e3 * rest.worst,
+                        rest.over, 1e3 * rebow.mean, 1e3 * rebow.worst, rebow.over);
+        }
     }
     std::printf("\n");
 }
@@ -472,7 +532,7 @@ int main(int argc, char** argv)
         } else if (a == "--rebow") {
             o.rebow = true;
         } else if (a == "--help" || a == "-h") {
-            std::printf("arco_listen [chromatic|sweep|bows|chord|open|tail|dynamics|swell|all|bowchanges [--held-out]|settling [--held-out]|attack] [--note N --velocity V [--rebow [--before V] [--before-note N]] [--gap SECONDS] [--until SECONDS] [--dump FILE.f32]] [--preset NAME] [--set key=value]...\n");
+            std::printf("arco_listen [chromatic|sweep|bows|chord|open|tail|dynamics|swell|all|bowchanges [--held-out]|settling [--held-out]|presets [--held-out]|attack] [--note N --velocity V [--rebow [--before V] [--before-note N]] [--gap SECONDS] [--until SECONDS] [--dump FILE.f32]] [--preset NAME] [--set key=value]...\n");
             return 0;
         } else if (a.rfind("--", 0) == 0) {
             std::fprintf(stderr, "unknown option '%s'\n", a.c_str());
@@ -489,6 +549,10 @@ int main(int argc, char** argv)
         const std::map<std::string, void (*)(Instrument&)> parts{{"chromatic", chromatic}, {"sweep", sweep}, {"bows", bows}, {"bowchanges", [](Instrument& i) { bowChanges(i, false); }},
                                                                 {"chord", chord},         {"open", open},   {"tail", tail},
                                                                 {"dynamics", dynamics}, {"swell", swell}};
+        if (o.what == "presets") {
+            presets(o, instrument);
+            return 0;
+        }
         if (o.what == "settling") {
             configure(instrument, o);
             settling(instrument, o.heldOut);
