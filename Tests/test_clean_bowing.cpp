@@ -156,7 +156,8 @@ TEST_CASE("a long note stays periodic through its bow changes and the approach t
     CHECK(measureNote(h.frames, approach).periodicShare >= kPeriodicShare);
 }
 
-// Each preset's open strings at velocity 64, from rest: every note settles within 0.2 s and the
+// Each preset's open strings at velocity 64, from rest: every note in tune (within 10 c; the
+// presets' notes measure within 5 c, vibrato included), settles within 0.2 s, and the
 // four within about 100 ms on average. Measured: 30-34 ms for most presets, flautando 45 ms,
 // worn-rosin 80 ms, sul-ponticello 85 ms (its G 128 ms, worn-rosin's 153 ms: the slowest notes).
 // Flautando's old hair edge (ribbon_edge 0.05) took 192 ms on G and 118 ms on D, 104 ms on average.
@@ -183,8 +184,10 @@ TEST_CASE("every factory preset plays clean on every string", "[clean][presets]"
             w.steadyFrom = 0.55;  // G settles in up to 0.26 s
             const NoteMeasure m = measureNote(h.frames, w);
             const double settled = h.notes.front().steady.settlingSeconds;
-            INFO(preset.name << " on " << s.name << ": periodic " << m.periodicShare << ", settles in " << settled << " s");
+            INFO(preset.name << " on " << s.name << ": periodic " << m.periodicShare << ", " << m.cents << " c, settles in "
+                             << settled << " s");
             CHECK(m.periodicShare >= kPeriodicShare);
+            CHECK(std::fabs(m.cents) <= 10.0);  // in tune, and not an octave up (the note asked for)
             CHECK(settled <= kPresetNoteSettles);
             settling += settled / static_cast<double>(kOpenStrings.size());
         }
