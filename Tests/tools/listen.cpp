@@ -4,6 +4,8 @@
 // and a held crescendo and diminuendo (swell).
 //
 //   arco_listen [chromatic|sweep|bows|chord|open|tail|dynamics|swell|all] [--preset NAME] [--set key=value]...
+//   arco_listen bowchanges [--held-out] [--notes N,N,... --velocities V,V,...]   (a battery of one's own)
+//   arco_listen bowtrace --note N --velocity V   (one held note around each of its bow changes)
 //
 // Numbers: cents against 12-TET (A4 = 440 Hz unless the preset tunes otherwise), the periodic
 // share of the steady frames, the attack settling time (diagnostics/NoteListening.h), the tail's
@@ -40,7 +42,25 @@ struct Options {
     std::string dump;      // attack: the rendered audio as raw 32-bit floats at the instrument's rate
     std::string preset = "default";
     std::vector<std::pair<std::string, double>> sets;
+    std::vector<int> notes, velocities;  // bowchanges: a battery of one's own (--notes, --velocities)
 };
+
+std::vector<int> parseList(const std::string& text)
+{
+    std::vector<int> out;
+    std::size_t from = 0;
+    while (from <= text.size()) {
+        const std::size_t comma = std::min(text.find(',', from), text.size());
+        const std::string item = text.substr(from, comma - from);
+        char* end = nullptr;
+        const long v = std::strtol(item.c_str(), &end, 10);
+        if (item.empty() || *end != '\0')
+            throw std::invalid_argument("not a list of integers: '" + text + "'");
+        out.push_back(static_cast<int>(v));
+        from = comma + 1;
+    }
+    return out;
+}
 
 // For looking at a render elsewhere (numpy.fromfile(path, numpy.float32)).
 void dumpAudio(const std::vector<float>& audio, const std::string& path)
@@ -153,11 +173,16 @@ void bows(Instrument& instrument)
 // every string: how long the note is aperiodic after its attack, and where. Held-out: a tone and
 // a fourth above each open string at two other velocities (single notes move by +-50 % with any
 // change, so a change is judged over both batteries).
-void bowChanges(Instrument& instrument, bool heldOut)
+void bowChanges(Instrument& instrument, bool heldOut, const Options& o)
 {
-    std::printf("(%s battery)\nnote  vel  aperiodic after 0.35 s   stretches (s)\n", heldOut ? "held-out" : "default");
-    const std::vector<int> midis = heldOut ? std::vector<int>{57, 60, 64, 67, 71, 74, 78, 81} : std::vector<int>{55, 62, 69, 76};
-    const std::vector<int> velocities = heldOut ? std::vector<int>{64, 110} : std::vector<int>{40, 90, 127};
+    std::vector<int> midis = heldOut ? std::vector<int>{57, 60, 64, 67, 71, 74, 78, 81} : std::vector<int>{55, 62, 69, 76};
+    std::vector<int> velocities = heldOut ? std::vector<int>{64, 110} : std::vector<int>{40, 90, 127};
+    if (!o.notes.empty())
+        midis = o.notes;
+    if (!o.velocities.empty())
+        velocities = o.velocities;
+    std::printf("(%s battery)\nnote  vel  aperiodic after 0.35 s   stretches (s)\n",
+                !o.notes.empty() || !o.velocities.empty() ? "own" : heldOut ? "held-out" : "default");
     for (int midi : midis)
         for (int v : velocities) {
             instrument.reset();
@@ -436,6 +461,39 @@ void attack(Instrument& instrument, const Options& o)
     }
 }
 
+// One held note (as bowchanges plays it) around each of its bow changes, from 0.1 s before the
+// turn to 0.3 s after: frame by frame the pitch (cents), aperiodicity and level, beside the
+// controller's steps (direction, regime, stick fraction, contact and frog force, bow speed).
+void bowTrace(Instrument& instrument, const Options& o)
+{
+    const std::vector<PhraseNote> notes{{o.note, o.velocity / 127.0, 0.05, 5.5}};
+    std::vector<StepReport> reports;
+    std::vector<float> audio = render(instrument, phraseEvents(notes), 5.6, 256, &reports);
+    const HeardPhrase h = hear(std::move(audio), instrument.sampleRate(), notes, 440.0, gSettleCents);
+    std::vector<double> turns;
+    for (std::size_t i = 1; i < reports.size(); ++i)
+        if (reports[i].direction != reports[i - 1].direction)
+            turns.push_back(reports[i].time);
+    const double target = equalTemperedHz(o.note);
+    for (double turn : turns) {
+        std::printf("%s v%d: the bow turns by %.3f s\n", noteName(o.note).c_str(), o.velocity, turn);
+        std::size_t r = 0;
+        for (const PitchFrame& f : h.frames) {
+            if (f.time < turn - 0.15 || f.time > turn + 0.25)
+                continue;
+            std::printf("  %6.3f s %+7.1f c a=%.3f %6.1f dB%s", f.time, centsBetween(f.f0, target), f.aperiodicity, decibels(f.rms),
+                        f.periodic() ? "" : " *");
+            while (r < reports.size() && reports[r].time <= f.time) {
+                const StepReport& s = reports[r++];
+                if (s.time >= turn - 0.15)
+                    std::printf("  | %+d %s eta %.2f Fc %.3f F %.3f v %.3f s %.3f", s.direction, std::string(regimeId(s.regime)).c_str(),
+                                s.stickFraction, s.step.contactForce, s.frogForce, s.bowSpeed, s.strokePosition);
+            }
+            std::printf("\n");
+        }
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -465,6 +523,13 @@ int main(int argc, char** argv)
             o.gap = std::atof(argv[++i]);
         } else if (a == "--dump" && i + 1 < argc) {
             o.dump = argv[++i];
+        } else if ((a == "--notes" || a == "--velocities") && i + 1 < argc) {
+            try {
+                (a == "--notes" ? o.notes : o.velocities) = parseList(argv[++i]);
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "%s: %s\n", a.c_str(), e.what());
+                return 2;
+            }
         } else if (a == "--held-out") {
             o.heldOut = true;
         } else if (a == "--until" && i + 1 < argc) {
@@ -472,7 +537,7 @@ int main(int argc, char** argv)
         } else if (a == "--rebow") {
             o.rebow = true;
         } else if (a == "--help" || a == "-h") {
-            std::printf("arco_listen [chromatic|sweep|bows|chord|open|tail|dynamics|swell|all|bowchanges [--held-out]|settling [--held-out]|attack] [--note N --velocity V [--rebow [--before V] [--before-note N]] [--gap SECONDS] [--until SECONDS] [--dump FILE.f32]] [--preset NAME] [--set key=value]...\n");
+            std::printf("arco_listen [chromatic|sweep|bows|chord|open|tail|dynamics|swell|all|bowchanges [--held-out] [--notes N,N.. --velocities V,V..]|settling [--held-out]|attack|bowtrace] [--note N --velocity V [--rebow [--before V] [--before-note N]] [--gap SECONDS] [--until SECONDS] [--dump FILE.f32]] [--preset NAME] [--set key=value]...\n");
             return 0;
         } else if (a.rfind("--", 0) == 0) {
             std::fprintf(stderr, "unknown option '%s'\n", a.c_str());
@@ -486,7 +551,7 @@ int main(int argc, char** argv)
         setup.resources = ARCO_TEST_RESOURCES;
         Instrument instrument(setup);
         instrument.prepare(48000.0, 256);
-        const std::map<std::string, void (*)(Instrument&)> parts{{"chromatic", chromatic}, {"sweep", sweep}, {"bows", bows}, {"bowchanges", [](Instrument& i) { bowChanges(i, false); }},
+        const std::map<std::string, void (*)(Instrument&)> parts{{"chromatic", chromatic}, {"sweep", sweep}, {"bows", bows}, {"bowchanges", [](Instrument& i) { bowChanges(i, false, Options{}); }},
                                                                 {"chord", chord},         {"open", open},   {"tail", tail},
                                                                 {"dynamics", dynamics}, {"swell", swell}};
         if (o.what == "settling") {
@@ -494,9 +559,14 @@ int main(int argc, char** argv)
             settling(instrument, o.heldOut);
             return 0;
         }
-        if (o.what == "bowchanges" && o.heldOut) {
+        if (o.what == "bowchanges") {
             configure(instrument, o);
-            bowChanges(instrument, true);
+            bowChanges(instrument, o.heldOut, o);
+            return 0;
+        }
+        if (o.what == "bowtrace") {
+            configure(instrument, o);
+            bowTrace(instrument, o);
             return 0;
         }
         if (o.what == "attack") {
