@@ -38,6 +38,22 @@ constexpr double kMinReversalSeconds = 0.01;
 // (docs/instrument.md, "The bow change's restart"). A longer restart (pi/2 times the stop) did as
 // well on loud notes but cost soft ones and held swells their periodic share.
 constexpr double kStopShare = 0.35;
+// A loud bow stopping at its full force. On G and D, whose changes last longest (the band's
+// acceleration scales with f0: the stop takes 20-35 ms there, 10-15 ms on A and E), the bow held at
+// the stroke's force while its speed falls through Schelleng's maximum (F_max ~ v_b) left loud
+// changes unsettled for 100-250 ms: one slip a period at the bow, but the bridge signal aperiodic
+// (0.4-0.6) and 15-25 c flat, with inharmonic energy at 8-12 f0 (arco_listen bowtrace). So there
+// a loud stroke's bow lightens with its speed as it stops, to kTurnForceShare of the force at the
+// turn (the force falls as 1 - cos, the speed as cos), and restarts at the full force, as an
+// attack does (restoring the force with the speed was worse). Velocity kLightVelocity and below
+// plays as before; fully lightened from kLightVelocity + kLightRamp. Heard (docs/instrument.md,
+// "Loud bow changes on G and D"): arco_listen bowchanges 820 -> 575 ms, --held-out 930 -> 530 ms,
+// a wide G and D battery (G3-G#4 at velocity 80-127) 6750 -> 5135 ms, 31 -> 20 of its 56 notes over
+// 100 ms. The share was chosen over a neighbourhood (0.2-0.25 all better; 0.1 and 0.3-0.75 not),
+// and A and E are left alone (lightened, A4 at velocity 90 lost its clean tip change).
+constexpr double kTurnForceShare = 0.22;
+constexpr double kLightVelocity = 0.55, kLightRamp = 0.2;
+constexpr int kLightenedStrings = 2;  // G and D
 constexpr double kAlternateFirstStroke = 0.15;  // of the bow from the frog, where alternate bowing starts
 
 // The bow position the attack mapping's forces were chosen at (AttackMapping.h).
@@ -90,6 +106,7 @@ void StringVoice::reset()
     harmonicNumber_ = 1;
     gesture_ = Gesture::Idle;
     reversing_ = false;
+    turnLightening_ = strokeVelocity_ = 0.0;
     heldCount_ = 0;
     note_ = -1;
     midiNote_ = -1;
@@ -334,6 +351,7 @@ void StringVoice::startStroke(const VoiceControls& controls, double velocity)
     // The manual bow is the parameters' force and speed, as a player holds them: velocity shapes only its attack.
     const bool scaled = bowing_.velocityDynamic && controls_.controller != ControllerKind::Manual;
     noteDynamic_ = scaled ? velocityDynamic(velocity) : 1.0;
+    strokeVelocity_ = velocity;
     loop_.setDynamic(dynamic(), forceDynamic());
     Attack attack = attackFor(velocity, *open_, pitchRatio_);
     // The attack's force was chosen inside the band at beta 0.1 (AttackMapping.h); the band's floor
@@ -460,9 +478,11 @@ StringVoice::BowMotion StringVoice::playGesture(const BowAtContact& commanded)
             loop_.changeDirection(-reversalDirection_);
         if (t >= reversalLength_)
             reversing_ = false;
-        else if (t < reversalTurn_)
-            velocity = reversalDirection_ * std::cos(0.5 * std::numbers::pi * t / reversalTurn_) * speed;
-        else
+        else if (t < reversalTurn_) {
+            const double slowing = std::cos(0.5 * std::numbers::pi * t / reversalTurn_);
+            velocity = reversalDirection_ * slowing * speed;
+            force *= 1.0 - turnLightening_ * (1.0 - slowing);
+        } else
             velocity = -reversalDirection_ * std::sin(0.5 * std::numbers::pi * (t - reversalTurn_) / (reversalLength_ - reversalTurn_)) * speed;
         loop_.markUnsteady();
     }
@@ -487,6 +507,8 @@ void StringVoice::changeBowAtStrokeEnd(double speed)
         reversalTime_ = 0.0;
         reversalLength_ = std::max(kMinReversalSeconds, 2.0 * speed / acceleration_);
         reversalTurn_ = kStopShare * reversalLength_;
+        const double loud = std::clamp((strokeVelocity_ - kLightVelocity) / kLightRamp, 0.0, 1.0);
+        turnLightening_ = index_ < kLightenedStrings ? loud * (1.0 - kTurnForceShare) : 0.0;
         loop_.markUnsteady();
     }
 }

@@ -267,6 +267,8 @@ private:
     bool reversing_ = false;
     int reversalDirection_ = 1;    // the direction the bow had when the change began
     double reversalTime_ = 0.0, reversalTurn_ = 0.0, reversalLength_ = 0.0;  // s; the bow's speed is zero at the turn
+    double turnLightening_ = 0.0;  // the share of the force the stopping bow sheds by the turn (loud strokes on G and D)
+    double strokeVelocity_ = 0.0;  // the stroke's note-on velocity, 0..1
     double contactForce_ = 0.0, bowSpeed_ = 0.0;  // at the contact this sample (speed signed)
     double noteDynamic_ = 1.0;     // the stroke's velocity as a scale of bow speed and force
 
