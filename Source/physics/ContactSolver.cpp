@@ -51,6 +51,8 @@ void ContactSolver::setFrictionScale(double scale)
     friction_ = friction;
     table_.built = false;
     tableRequests_ = 0;
+    rangeLow_ = 1.0;
+    rangeHigh_ = -1.0;  // the bounds were for the old law
     forgetFolds();
 }
 
@@ -64,7 +66,10 @@ void ContactSolver::forgetFolds()
 {
     // F has folds once a phi' < -1 somewhere: at the steepest point first.
     multipleRoots_ = shape_.hasFallingPart && a_ * -shape_.steepestSlope > 1.0;
-    foldsExact_ = boundsReady_ = false;
+    foldsExact_ = false;
+    boundsReady_ = multipleRoots_ && a_ >= rangeLow_ && a_ <= rangeHigh_;  // the last bounds still hold
+    if (boundsReady_)
+        bounds_ = rangeBounds_;
 }
 
 void ContactSolver::buildTable() const
@@ -143,39 +148,77 @@ void ContactSolver::prepareBounds() const
     // every sample then never pays for a table it would use once.
     if (!table_.built && ++tableRequests_ > kTableAfter)
         buildTable();
-    const FoldTable& t = table_;
+    // Bounds that hold over a small range of a around this one, so that a force ramped every sample
+    // finds them again for many samples (forgetFolds): looser by the range than bounds at a alone,
+    // which costs a located fold only for a v* within that much of a limit.
     const double a = a_;
-    constexpr int n = FoldTable::kPoints;
-    if (!t.built || !t.usable || !foldInterval(t.stickSlope.data(), n, a, false, stickIndex_) ||
-        !foldInterval(t.slipSlope.data(), t.slipPoints, a, true, slipIndex_)) {
+    if (boundsOver(a * (1.0 - kBoundsRange), a * (1.0 + kBoundsRange), rangeBounds_)) {
+        rangeLow_ = a * (1.0 - kBoundsRange);
+        rangeHigh_ = a * (1.0 + kBoundsRange);
+    } else if (boundsOver(a, a, rangeBounds_)) {
+        rangeLow_ = rangeHigh_ = a;
+    } else {
+        rangeLow_ = 1.0;
+        rangeHigh_ = -1.0;  // none
         exactFolds();
         return;
     }
+    bounds_ = rangeBounds_;
+}
+
+// Bounds from the table that hold for every coefficient in [low, high] (low > 0), or false. As a
+// grows the stick limit and the slip limit grow (phi > 0 for v > 0), the stick edge falls towards
+// the peak and the slip edge rises (phi' = -1/a nears 0 on both sides): so the lower bounds on the
+// limits are taken at low, the upper bounds and both edges' grid points at high.
+bool ContactSolver::boundsOver(double low, double high, FoldBounds& out) const
+{
+    const FoldTable& t = table_;
+    constexpr int n = FoldTable::kPoints;
+    if (!t.built || !t.usable || !(low * -shape_.steepestSlope > 1.0))
+        return false;
+    if (!foldInterval(t.stickSlope.data(), n, high, false, stickIndex_) ||
+        !foldInterval(t.slipSlope.data(), t.slipPoints, high, true, slipIndex_))
+        return false;
+    int stickLow = stickIndex_, slipLow = slipIndex_;
+    if (low != high && (!foldInterval(t.stickSlope.data(), n, low, false, stickLow) ||
+                        !foldInterval(t.slipSlope.data(), t.slipPoints, low, true, slipLow)))
+        return false;
     const auto widen = [](double x, double sign) { return x + sign * kLimitMargin * std::fabs(x); };
     // Stick side: F concave, its maximum (the stick limit) in [v_i, v_i+1]: above both ends, below
     // both tangents.
     {
+        const int i = stickLow;
+        const double v0 = t.stickV[i], v1 = t.stickV[i + 1];
+        const double f0 = v0 + low * t.stickPhi[i], f1 = v1 + low * t.stickPhi[i + 1];
+        out.stickLimitLow = widen(f0 > f1 ? f0 : f1, -1.0);
+    }
+    {
         const int i = stickIndex_;
         const double v0 = t.stickV[i], v1 = t.stickV[i + 1];
-        const double f0 = v0 + a * t.stickPhi[i], f1 = v1 + a * t.stickPhi[i + 1];
-        const double d0 = 1.0 + a * t.stickSlope[i], d1 = 1.0 + a * t.stickSlope[i + 1];
-        bounds_.stickInner = v0;
-        bounds_.stickLimitLow = widen(f0 > f1 ? f0 : f1, -1.0);
+        const double f0 = v0 + high * t.stickPhi[i], f1 = v1 + high * t.stickPhi[i + 1];
+        const double d0 = 1.0 + high * t.stickSlope[i], d1 = 1.0 + high * t.stickSlope[i + 1];
+        out.stickInner = v0;
         const double t0 = f0 + d0 * (v1 - v0), t1 = f1 + d1 * (v0 - v1);
-        bounds_.stickLimitHigh = widen(t0 < t1 ? t0 : t1, 1.0);
+        out.stickLimitHigh = widen(t0 < t1 ? t0 : t1, 1.0);
     }
     // Slip side: F convex, its minimum (the slip limit) in [v_j, v_j+1]: below both ends, above
     // both tangents.
     {
         const int j = slipIndex_;
         const double v0 = t.slipV[j], v1 = t.slipV[j + 1];
-        const double f0 = v0 + a * t.slipPhi[j], f1 = v1 + a * t.slipPhi[j + 1];
-        const double d0 = 1.0 + a * t.slipSlope[j], d1 = 1.0 + a * t.slipSlope[j + 1];
-        bounds_.slipInner = v1;
-        bounds_.slipLimitHigh = widen(f0 < f1 ? f0 : f1, 1.0);
-        const double t0 = f0 + d0 * (v1 - v0), t1 = f1 + d1 * (v0 - v1);
-        bounds_.slipLimitLow = widen(t0 > t1 ? t0 : t1, -1.0);
+        const double f0 = v0 + high * t.slipPhi[j], f1 = v1 + high * t.slipPhi[j + 1];
+        out.slipInner = v1;
+        out.slipLimitHigh = widen(f0 < f1 ? f0 : f1, 1.0);
     }
+    {
+        const int j = slipLow;
+        const double v0 = t.slipV[j], v1 = t.slipV[j + 1];
+        const double f0 = v0 + low * t.slipPhi[j], f1 = v1 + low * t.slipPhi[j + 1];
+        const double d0 = 1.0 + low * t.slipSlope[j], d1 = 1.0 + low * t.slipSlope[j + 1];
+        const double t0 = f0 + d0 * (v1 - v0), t1 = f1 + d1 * (v0 - v1);
+        out.slipLimitLow = widen(t0 > t1 ? t0 : t1, -1.0);
+    }
+    return true;
 }
 
 void ContactSolver::locateFolds() const

@@ -372,6 +372,7 @@ private:
         return bounds_;
     }
     void prepareBounds() const;
+    bool boundsOver(double low, double high, FoldBounds& out) const;
     // Locates the folds at the current coefficient from a alone (cold bracketed Newton), once.
     const ContactFolds& exactFolds() const
     {
@@ -395,6 +396,10 @@ private:
     mutable bool foldsExact_ = false, boundsReady_ = false;
     mutable ContactFolds folds_;
     mutable FoldBounds bounds_;
+    // Bounds from the table that hold for every a in [rangeLow_, rangeHigh_] (empty when low > high).
+    mutable FoldBounds rangeBounds_;
+    mutable double rangeLow_ = 1.0, rangeHigh_ = -1.0;
+    static constexpr double kBoundsRange = 1e-3;  // relative half-width of that range
     mutable FoldTable table_;
     mutable int stickIndex_ = 0, slipIndex_ = 0;  // where the last bounds were found: the next search starts there
     mutable int tableRequests_ = 0;               // coefficients that asked for bounds under this friction law
