@@ -66,7 +66,7 @@ void ContactSolver::forgetFolds()
 {
     // F has folds once a phi' < -1 somewhere: at the steepest point first.
     multipleRoots_ = shape_.hasFallingPart && a_ * -shape_.steepestSlope > 1.0;
-    foldsExact_ = false;
+    foldsExact_ = stickLocated_ = slipLocated_ = false;
     boundsReady_ = multipleRoots_ && a_ >= rangeLow_ && a_ <= rangeHigh_;  // the last bounds still hold
     if (boundsReady_)
         bounds_ = rangeBounds_;
@@ -223,14 +223,33 @@ bool ContactSolver::boundsOver(double low, double high, FoldBounds& out) const
 
 void ContactSolver::locateFolds() const
 {
-    folds_ = {};
     foldsExact_ = boundsReady_ = true;
-    bounds_ = {};
-    if (!multipleRoots_)
+    if (!multipleRoots_) {
+        folds_ = {};
+        bounds_ = {};
         return;  // F is monotone: one root for every v*
-    // The folds are the roots of F'(v) = 1 + a phi'(v). phi' falls from 0 at the peak to its
-    // minimum at the steepest point (the stick edge lies between), then rises towards 0 (the slip
-    // edge lies beyond).
+    }
+    if (!stickLocated_)
+        locateStickFold();
+    if (!slipLocated_)
+        locateSlipFold();
+    folds_.multipleRoots = true;
+    bounds_ = {folds_.stickEdge, folds_.stickLimit, folds_.stickLimit,
+               folds_.slipEdge, folds_.slipLimit, folds_.slipLimit};
+}
+
+// The folds are the roots of F'(v) = 1 + a phi'(v). phi' falls from 0 at the peak to its minimum
+// at the steepest point (the stick edge lies between), then rises towards 0 (the slip edge lies
+// beyond). Each is located alone, when a solve needs it: a branch's bracket needs only its own.
+void ContactSolver::locateStickFold() const
+{
+    stickLocated_ = true;
+    folds_.stickEdge = locateFold(shape_.peakVelocity, shape_.steepestVelocity, false, folds_.stickLimit);
+}
+
+void ContactSolver::locateSlipFold() const
+{
+    slipLocated_ = true;
     const double a = a_;
     double end = shape_.searchEnd;
     if (!(1.0 + a * shape_.searchEndSlope > 0.0)) {
@@ -239,11 +258,7 @@ void ContactSolver::locateFolds() const
         for (int i = 0; i < 64 && !(1.0 + a * friction_.evaluate(end).slope > 0.0); ++i)
             end *= 2.0;
     }
-    folds_.stickEdge = locateFold(shape_.peakVelocity, shape_.steepestVelocity, false, folds_.stickLimit);
     folds_.slipEdge = locateFold(shape_.steepestVelocity, end, true, folds_.slipLimit);
-    folds_.multipleRoots = true;
-    bounds_ = {folds_.stickEdge, folds_.stickLimit, folds_.stickLimit,
-               folds_.slipEdge, folds_.slipLimit, folds_.slipLimit};
 }
 
 // One fold: the root of F' on [lo, hi], which F' crosses rising or falling, by bracketed Newton

@@ -199,7 +199,7 @@ private:
             bracket = {loIsV ? vStar : -b.slipInner, -b.slipInner, pending && !loIsV, pending};
         }
         ContactSolution s = iterateInBracket(friction, tolerances, vStar, bracket, guess, [this, phase, vStar](Bracket& r) {
-            const ContactFolds& f = exactFolds();
+            const ContactFolds& f = phase == ContactPhase::Stick ? stickFold() : slipFold();
             double lo, hi;
             exactBracket(f, phase, vStar, lo, hi);
             r.lo = r.loIsFold ? lo : r.lo;
@@ -251,14 +251,14 @@ private:
                 return true;
             if (x > b.stickLimitHigh)
                 return false;
-            return x <= exactFolds().stickLimit;
+            return x <= stickFold().stickLimit;
         };
         const auto slipRoot = [&](double x) {  // x = v* on the positive slip branch, -v* on the negative
             if (x >= b.slipLimitHigh)
                 return true;
             if (x < b.slipLimitLow)
                 return false;
-            return x >= exactFolds().slipLimit;
+            return x >= slipFold().slipLimit;
         };
         switch (current) {
         case ContactPhase::Stick:
@@ -381,6 +381,22 @@ private:
         return folds_;
     }
     void locateFolds() const;
+    // One fold at the current coefficient (multipleRoots_ only): its edge and limit in folds_, the
+    // other fold's fields left as they are.
+    const ContactFolds& stickFold() const
+    {
+        if (!stickLocated_)
+            locateStickFold();
+        return folds_;
+    }
+    const ContactFolds& slipFold() const
+    {
+        if (!slipLocated_)
+            locateSlipFold();
+        return folds_;
+    }
+    void locateStickFold() const;
+    void locateSlipFold() const;
     double locateFold(double lo, double hi, bool rising, double& limit) const;
     void buildTable() const;
     void forgetFolds();
@@ -394,6 +410,7 @@ private:
     // Located on demand (const solves may need them): caches of values that depend on the friction
     // law and a alone. So a solver is not to be shared between threads, const or not.
     mutable bool foldsExact_ = false, boundsReady_ = false;
+    mutable bool stickLocated_ = false, slipLocated_ = false;  // each fold, located alone (foldsExact_: both)
     mutable ContactFolds folds_;
     mutable FoldBounds bounds_;
     // Bounds from the table that hold for every a in [rangeLow_, rangeHigh_] (empty when low > high).
