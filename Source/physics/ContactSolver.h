@@ -199,7 +199,7 @@ private:
             bracket = {loIsV ? vStar : -b.slipInner, -b.slipInner, pending && !loIsV, pending};
         }
         ContactSolution s = iterateInBracket(friction, tolerances, vStar, bracket, guess, [this, phase, vStar](Bracket& r) {
-            const ContactFolds& f = phase == ContactPhase::Stick ? stickFold() : slipFold();
+            const ContactFolds& f = foldOf(phase);
             double lo, hi;
             exactBracket(f, phase, vStar, lo, hi);
             r.lo = r.loIsFold ? lo : r.lo;
@@ -251,14 +251,14 @@ private:
                 return true;
             if (x > b.stickLimitHigh)
                 return false;
-            return x <= stickFold().stickLimit;
+            return x <= foldOf(ContactPhase::Stick).stickLimit;
         };
         const auto slipRoot = [&](double x) {  // x = v* on the positive slip branch, -v* on the negative
             if (x >= b.slipLimitHigh)
                 return true;
             if (x < b.slipLimitLow)
                 return false;
-            return x >= slipFold().slipLimit;
+            return x >= foldOf(ContactPhase::SlipPositive).slipLimit;
         };
         switch (current) {
         case ContactPhase::Stick:
@@ -381,18 +381,12 @@ private:
         return folds_;
     }
     void locateFolds() const;
-    // One fold at the current coefficient (multipleRoots_ only): its edge and limit in folds_, the
-    // other fold's fields left as they are.
-    const ContactFolds& stickFold() const
+    // The fold on a branch's side at the current coefficient (multipleRoots_ only): its edge and
+    // limit in folds_, the other fold's fields left as they are. (Both slip branches share one.)
+    const ContactFolds& foldOf(ContactPhase branch) const
     {
-        if (!stickLocated_)
-            locateStickFold();
-        return folds_;
-    }
-    const ContactFolds& slipFold() const
-    {
-        if (!slipLocated_)
-            locateSlipFold();
+        if (branch == ContactPhase::Stick ? !stickLocated_ : !slipLocated_)
+            branch == ContactPhase::Stick ? locateStickFold() : locateSlipFold();
         return folds_;
     }
     void locateStickFold() const;
