@@ -199,7 +199,7 @@ private:
             bracket = {loIsV ? vStar : -b.slipInner, -b.slipInner, pending && !loIsV, pending};
         }
         ContactSolution s = iterateInBracket(friction, tolerances, vStar, bracket, guess, [this, phase, vStar](Bracket& r) {
-            const ContactFolds& f = exactFolds();
+            const ContactFolds& f = foldOf(phase);
             double lo, hi;
             exactBracket(f, phase, vStar, lo, hi);
             r.lo = r.loIsFold ? lo : r.lo;
@@ -251,14 +251,14 @@ private:
                 return true;
             if (x > b.stickLimitHigh)
                 return false;
-            return x <= exactFolds().stickLimit;
+            return x <= foldOf(ContactPhase::Stick).stickLimit;
         };
         const auto slipRoot = [&](double x) {  // x = v* on the positive slip branch, -v* on the negative
             if (x >= b.slipLimitHigh)
                 return true;
             if (x < b.slipLimitLow)
                 return false;
-            return x >= exactFolds().slipLimit;
+            return x >= foldOf(ContactPhase::SlipPositive).slipLimit;
         };
         switch (current) {
         case ContactPhase::Stick:
@@ -372,6 +372,7 @@ private:
         return bounds_;
     }
     void prepareBounds() const;
+    bool boundsOver(double low, double high, FoldBounds& out) const;
     // Locates the folds at the current coefficient from a alone (cold bracketed Newton), once.
     const ContactFolds& exactFolds() const
     {
@@ -380,6 +381,16 @@ private:
         return folds_;
     }
     void locateFolds() const;
+    // The fold on a branch's side at the current coefficient (multipleRoots_ only): its edge and
+    // limit in folds_, the other fold's fields left as they are. (Both slip branches share one.)
+    const ContactFolds& foldOf(ContactPhase branch) const
+    {
+        if (branch == ContactPhase::Stick ? !stickLocated_ : !slipLocated_)
+            branch == ContactPhase::Stick ? locateStickFold() : locateSlipFold();
+        return folds_;
+    }
+    void locateStickFold() const;
+    void locateSlipFold() const;
     double locateFold(double lo, double hi, bool rising, double& limit) const;
     void buildTable() const;
     void forgetFolds();
@@ -393,8 +404,13 @@ private:
     // Located on demand (const solves may need them): caches of values that depend on the friction
     // law and a alone. So a solver is not to be shared between threads, const or not.
     mutable bool foldsExact_ = false, boundsReady_ = false;
+    mutable bool stickLocated_ = false, slipLocated_ = false;  // each fold, located alone (foldsExact_: both)
     mutable ContactFolds folds_;
     mutable FoldBounds bounds_;
+    // Bounds from the table that hold for every a in [rangeLow_, rangeHigh_] (empty when low > high).
+    mutable FoldBounds rangeBounds_;
+    mutable double rangeLow_ = 1.0, rangeHigh_ = -1.0;
+    static constexpr double kBoundsRange = 1e-3;  // relative half-width of that range
     mutable FoldTable table_;
     mutable int stickIndex_ = 0, slipIndex_ = 0;  // where the last bounds were found: the next search starts there
     mutable int tableRequests_ = 0;               // coefficients that asked for bounds under this friction law
