@@ -198,9 +198,7 @@ bool StringVoice::noteOff(int note)
     if (note != midiNote_)
         return true;
     if (plucked_) {
-        // The finger lifts off a plucked note and the hand damps it.
-        touch_ = makeStringTouch(loop_.string().scheme(), kMutePosition, kMuteTouch * open_->impedance);
-        touch2_ = {};
+        muteAsFingerLifts();  // off a plucked note
         return true;
     }
     if (heldCount_ > 0 && (gesture_ == Gesture::Attack || gesture_ == Gesture::Sustain))
@@ -223,8 +221,12 @@ void StringVoice::liftBow()
 
 void StringVoice::liftFinger()
 {
-    if (!ringsStopped())
-        return;
+    if (ringsStopped())
+        muteAsFingerLifts();
+}
+
+void StringVoice::muteAsFingerLifts()
+{
     touch_ = makeStringTouch(loop_.string().scheme(), kMutePosition, kMuteTouch * open_->impedance);
     touch2_ = {};
 }

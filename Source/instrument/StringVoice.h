@@ -218,6 +218,9 @@ private:
     void updatePitch();
     void setNote(int midiNote);
     void pluck(int note, double velocity);
+    // The finger leaves the string and the hand damps it there (kMutePosition, kMuteTouch): a
+    // released pizzicato, a ringing note's finger lifting.
+    void muteAsFingerLifts();
     void retune(bool force = false);
     // Expression and the stroke's velocity together scale bow speed and force (docs/levels.md,
     // docs/dynamics.md): the speed by dynamic(), the force by forceDynamic().
