@@ -105,6 +105,12 @@ void BowingLoop::changeDirection(int direction)
         controller_->reset();
 }
 
+void BowingLoop::scaleLearnedForce(double factor)
+{
+    learned_.frogForce = clampFrogForce(learned_.frogForce * factor, box_);
+    to_ = appliedTarget();
+}
+
 void BowingLoop::overrideBowSpeed(double speed, int steps)
 {
     overrideSpeed_ = speed;

@@ -112,6 +112,9 @@ public:
     // The controller is not asked at the end of this step (a bow change, a lifting bow): the
     // commands are held.
     void markUnsteady() { unsteady_ = true; }
+    // The player presses (factor > 1) or lightens the learned bow at the start of a step: the
+    // controller's frog force times the factor (in the box), ramped to over the step.
+    void scaleLearnedForce(double factor);
 
     // --- One sample
     BowAtContact bow() const;

@@ -148,6 +148,7 @@ struct Instrument::Impl {
         c.ribbonEdge = c.betaScale != 1.0
                            ? 0.0
                            : parameters.value(ParameterId::RibbonEdge) * flatHair;
+        c.octavePress = parameters.value(ParameterId::OctavePress);
         c.tuning.a4 = parameters.value(ParameterId::TuningA4);
         for (int k = 0; k < kPitchClasses; ++k)
             c.tuning.cents[static_cast<std::size_t>(k)] = parameters.value(centsParameterFor(k));

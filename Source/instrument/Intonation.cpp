@@ -29,6 +29,7 @@ void Intonation::reset()
     write_ = filled_ = sinceMeasure_ = 0;
     logRatio_ = 0.0;
     locked_ = false;
+    octaveHeard_ = false;
     lastPeriod_ = 0.0;
     lastAperiodicity_ = 1.0;
 }
@@ -120,12 +121,12 @@ void Intonation::measure()
         }
     }
     if (locked_ && (best == from || best == to) && (from > lo || to < hi)) {
-        locked_ = false;  // the period moved out of the narrow search: look everywhere next time
+        locked_ = octaveHeard_ = false;  // the period moved out of the narrow search: look everywhere next time
         return;
     }
     lastAperiodicity_ = bestValue / (2.0 * window_ * variance);
     if (!(lastAperiodicity_ < kPeriodicAperiodicity) || best <= lo || best >= hi) {
-        locked_ = false;
+        locked_ = octaveHeard_ = false;
         return;  // not a periodic window (or no period in the span): hold
     }
     // Refined at twice the period (see the header).
@@ -138,6 +139,10 @@ void Intonation::measure()
                              2L * lo, 2L * hi + 2);
     lastPeriod_ = period;
     locked_ = true;
+    // Half a period back, at the nearer of the two whole lags around it.
+    const int half = static_cast<int>(std::floor(0.5 * period));
+    const double halfDifference = std::min(difference(half), difference(half + 1));
+    octaveHeard_ = halfDifference / (2.0 * window_ * variance) < kOctaveAperiodicity;
     logRatio_ += smoothing_ * (std::log(period / nominal_) - logRatio_);
 }
 

@@ -49,6 +49,12 @@ public:
     static constexpr int kHop = 64;                    // string samples between measurements
     static constexpr double kTimeConstantPeriods = 8.0;
     static constexpr double kPeriodicAperiodicity = 0.1;  // as diagnostics/PitchTracker.h: HNR > 9.5 dB
+    // The bridge force against itself half a period back, as a share of its power, below which the
+    // note is heard an octave up (octaveHeard). Measured: E5 heard +1200 c on the body's output
+    // (YIN) left 0.17-0.22 of the string's force; two unequal slips heard at the note's pitch
+    // 1.0-1.25; Helmholtz motion 1.4-1.6. The body, loudest over 2-3 kHz, hears the octave before
+    // the string's own force repeats at half its period.
+    static constexpr double kOctaveAperiodicity = 0.4;
     static constexpr double kSearchSpan = 0.1;         // lags within P0 (1 +- span) while unlocked
     static constexpr double kForceFloor = 1e-5;        // N RMS: below it, a string at rest or nearly
 
@@ -80,6 +86,9 @@ public:
     double lastPeriod() const { return lastPeriod_; }
     double lastAperiodicity() const { return lastAperiodicity_; }
     bool locked() const { return locked_; }
+    // The last periodic window nearly repeated at half its period too: the string sounds an octave
+    // above its note (two equal slips a period, a stable motion near the bridge at a light force).
+    bool octaveHeard() const { return octaveHeard_; }
 
 private:
     static constexpr int kMaxWindow = 256;
@@ -100,6 +109,7 @@ private:
     double smoothing_ = 0.07;  // one-pole coefficient per measurement
     double logRatio_ = 0.0;    // smoothed log(P / P0)
     bool locked_ = false;
+    bool octaveHeard_ = false;
     double lastPeriod_ = 0.0, lastAperiodicity_ = 1.0;
     double mean_ = 0.0;
 };

@@ -90,6 +90,9 @@ const std::array<ParameterInfo, kParameterCount> kTable{{
     // released pizzicato's). Without it the old note rings on for seconds under the new one, at
     // another pitch (docs/instrument.md, "The finger lifts").
     {P::FingerLift, "finger_lift", "Finger lift after a crossing", "ms", 0, 1000, 50, {}, 0.0},
+    // The ear hears the note an octave up (two equal slips a period, near the bridge at a light
+    // force) and the player presses until it speaks (instrument/OctavePress.h).
+    {P::OctavePress, "octave_press", "Press out of an octave", "", 0, 1, 0.5, {}, 0.0},
 }};
 
 } // namespace

@@ -329,6 +329,7 @@ void StringVoice::startStroke(const VoiceControls& controls, double velocity)
     controllerBeta_ = strokeBeta;
     pendingBeta_ = 0.0;
     stepsSinceMove_ = 0;
+    octavePress_.reset();
     // The move asked for, not the grid node's (0.1224 / 0.1, not 0.12 / 0.10): measured, following
     // the node's made D at expression 0.25 raucous (docs/dynamics.md), a sign of how sensitive the
     // soft end is under the learned bows away from beta 0.1.
@@ -607,6 +608,10 @@ void StringVoice::reportStep()
         if (!reports_->push(r))
             ++droppedReports_;
     }
+    const double press = octavePress_.afterStep(gesture_ == Gesture::Sustain && intonation_.octaveHeard(),
+                                                controls_.octavePress);
+    if (press != 1.0)
+        loop_.scaleLearnedForce(press);
     startStep();
 }
 

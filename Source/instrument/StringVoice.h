@@ -35,6 +35,7 @@
 #include "instrument/Articulation.h"
 #include "instrument/HairTexture.h"
 #include "instrument/Intonation.h"
+#include "instrument/OctavePress.h"
 #include "instrument/Meters.h"
 #include "instrument/NoteTuning.h"
 #include "instrument/Parameters.h"
@@ -75,6 +76,7 @@ struct VoiceControls {
     NoteTuning tuning;
     double bowNoise = 0.0;          // depth of the hair's friction texture (HairTexture.h)
     double ribbonEdge = 0.0;        // share of the force on the hair ribbon's far edge (BowedString::RibbonEdge)
+    double octavePress = 0.0;       // the press per step on a note heard an octave up (OctavePress.h); 0 = none
     // The articulation of the next note, and where and how wide a pizzicato's finger plucks.
     ArticulationKind articulation = ArticulationKind::Arco;
     double pizzicatoPosition = 0.22;  // fraction of the sounding length from the bridge
@@ -239,6 +241,7 @@ private:
     BowingLoop loop_;
     StringResampler resampler_;
     Intonation intonation_;
+    OctavePress octavePress_;
     HairTexture hair_;
     BowedString::RibbonEdge ribbonEdge_{loop_.string().solver()};
     double clockScale_ = 1.0;  // the intonation's factor on the string's clock
