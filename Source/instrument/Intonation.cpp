@@ -139,10 +139,12 @@ void Intonation::measure()
                              2L * lo, 2L * hi + 2);
     lastPeriod_ = period;
     locked_ = true;
-    // Half a period back, at the nearer of the two whole lags around it.
-    const int half = static_cast<int>(std::floor(0.5 * period));
-    const double halfDifference = std::min(difference(half), difference(half + 1));
-    octaveHeard_ = halfDifference / (2.0 * window_ * variance) < kOctaveAperiodicity;
+    if (listensForOctave_) {
+        // Half a period back, at the nearer of the two whole lags around it.
+        const int half = static_cast<int>(std::floor(0.5 * period));
+        const double halfDifference = std::min(difference(half), difference(half + 1));
+        octaveHeard_ = halfDifference / (2.0 * window_ * variance) < kOctaveAperiodicity;
+    }
     logRatio_ += smoothing_ * (std::log(period / nominal_) - logRatio_);
 }
 

@@ -89,6 +89,12 @@ public:
     // The last periodic window nearly repeated at half its period too: the string sounds an octave
     // above its note (two equal slips a period, a stable motion near the bridge at a light force).
     bool octaveHeard() const { return octaveHeard_; }
+    // Whether to listen for it (two more lags a measurement); off, octaveHeard() stays false.
+    void listenForOctave(bool listen)
+    {
+        listensForOctave_ = listen;
+        octaveHeard_ = octaveHeard_ && listen;
+    }
 
 private:
     static constexpr int kMaxWindow = 256;
@@ -110,6 +116,7 @@ private:
     double logRatio_ = 0.0;    // smoothed log(P / P0)
     bool locked_ = false;
     bool octaveHeard_ = false;
+    bool listensForOctave_ = true;
     double lastPeriod_ = 0.0, lastAperiodicity_ = 1.0;
     double mean_ = 0.0;
 };

@@ -273,6 +273,7 @@ void StringVoice::setControls(const VoiceControls& controls)
 {
     const bool retuned = controls.tuning != controls_.tuning;
     controls_ = controls;
+    intonation_.listenForOctave(controls_.octavePress > 0.0);
     followSchellengFloor();
     applyControls();
     retune(retuned);
