@@ -55,7 +55,7 @@ TEST_CASE("from pp to ff a held note spans at least 24 dB, periodic at both ends
     const double press = parameterInfo(ParameterId::ExpressionPress).defaultValue;
     const double range = parameterInfo(ParameterId::ExpressionRange).defaultValue;
     for (int midi : {55, 62, 69, 76}) {
-        // The default bow stays at beta 0.1; with expression_bow 0.4 it moves to 0.14 at pp.
+        // With expression_bow 0 the bow stays at beta 0.1; at the default 0.4 it moves to 0.14 at pp.
         for (double bow : {0.0, 0.4}) {
             const HeardDynamic pp = hold(midi, 0.0, 10, press, range, bow);
             const HeardDynamic ff = hold(midi, 1.0, 127, press, range, bow);
@@ -117,7 +117,7 @@ TEST_CASE("expression moves the bow away from the bridge at the soft end, under 
     const double press = parameterInfo(ParameterId::ExpressionPress).defaultValue;
     const HeardDynamic moved = hold(62, 0.0, 64, press, range, 0.4);
     const HeardDynamic still = hold(62, 0.0, 64, press, range, 0.0);
-    CHECK(parameterInfo(ParameterId::ExpressionBow).defaultValue == 0.0);  // opt-in: see docs/dynamics.md
+    CHECK(parameterInfo(ParameterId::ExpressionBow).defaultValue == 0.4);  // on by default: see docs/dynamics.md
     INFO("D4 at expression 0: beta " << moved.beta << ", " << moved.rmsDb << " dBFS, centroid " << moved.centroidHz
                                      << " Hz, periodic " << moved.periodicShare << "; with expression_bow 0: beta " << still.beta
                                      << ", " << still.rmsDb << " dBFS, " << still.centroidHz << " Hz");
@@ -132,6 +132,11 @@ TEST_CASE("expression moves the bow away from the bridge at the soft end, under 
     // other beta, so under it the bow stays.
     CHECK(hold(62, 1.0, 64, press, range, 0.4).audio == hold(62, 1.0, 64, press, range, 0.0).audio);
     CHECK(hold(62, 0.0, 64, press, range, 0.4, ControllerKind::Lookup).beta == Approx(0.1));
+    // Expression 0.75 asks for beta 0.109, on the preset's grid node: the bow has not moved, so it
+    // is the preset's bow in every respect (force, attack, hair edge), the same audio as at 0.
+    const HeardDynamic near = hold(62, 0.75, 64, press, range, 0.4);
+    CHECK(near.beta == Approx(0.1));
+    CHECK(near.audio == hold(62, 0.75, 64, press, range, 0.0).audio);
 }
 
 namespace {
@@ -139,6 +144,7 @@ namespace {
 struct HeldSwell {
     double betaSoft = 0.0, betaLoud = 0.0, betaSoftAgain = 0.0;  // the bow's node at the three stages
     double softDb = 0.0, loudDb = 0.0;
+    double softCentroidHz = 0.0, loudCentroidHz = 0.0;
     double periodicShare = 0.0;
     double helmholtzShare = 0.0;  // of the control steps from 0.4 s, bow changes aside
 };
@@ -171,6 +177,9 @@ HeldSwell swellD4(double bow)
     const double rate = instrument.sampleRate();
     s.softDb = decibels(rmsOf(segment(audio, rate, 0.5, 1.0)));
     s.loudDb = decibels(rmsOf(segment(audio, rate, 4.2, 5.0)));
+    const double f0 = 440.0 * std::pow(2.0, (62 - 69) / 12.0);
+    s.softCentroidHz = measureSpectralShape(segment(audio, rate, 0.5, 1.0), rate, f0).centroidHz;
+    s.loudCentroidHz = measureSpectralShape(segment(audio, rate, 4.2, 5.0), rate, f0).centroidHz;
     const HeardPhrase h = hear(audio, rate, {{62, 64.0 / 127.0, 0.05, 8.3}});
     s.periodicShare = h.notes[0].steady.periodicShare;
     int steps = 0, helmholtz = 0;
@@ -189,9 +198,10 @@ HeldSwell swellD4(double bow)
 
 TEST_CASE("inside a held crescendo and diminuendo the bow glides with expression, and stays periodic", "[dynamics]")
 {
-    const HeldSwell glide = swellD4(0.4), still = swellD4(0.0);
-    INFO("expression_bow 0.4: beta " << glide.betaSoft << " -> " << glide.betaLoud << " -> " << glide.betaSoftAgain << ", "
-         << glide.softDb << " -> " << glide.loudDb << " dBFS, periodic " << glide.periodicShare << ", Helmholtz steps "
+    const HeldSwell glide = swellD4(parameterInfo(ParameterId::ExpressionBow).defaultValue), still = swellD4(0.0);
+    INFO("expression_bow at its default: beta " << glide.betaSoft << " -> " << glide.betaLoud << " -> " << glide.betaSoftAgain << ", "
+         << glide.softDb << " -> " << glide.loudDb << " dBFS, centroid " << glide.softCentroidHz << " -> "
+         << glide.loudCentroidHz << " Hz, periodic " << glide.periodicShare << ", Helmholtz steps "
          << glide.helmholtzShare << "; expression_bow 0: " << still.softDb << " -> " << still.loudDb << " dBFS, periodic "
          << still.periodicShare << ", Helmholtz steps " << still.helmholtzShare);
     // The bow starts at the soft end's place, moves to the preset's beta by ff, and back again.
@@ -199,8 +209,12 @@ TEST_CASE("inside a held crescendo and diminuendo the bow glides with expression
     CHECK(glide.betaLoud == Approx(0.1));
     CHECK(glide.betaSoftAgain == Approx(0.14));
     CHECK(still.betaSoft == Approx(0.1));
-    // The move adds to the swell what the level's 2 Z v_b / beta says (20 log10 1.4 = 2.9 dB), or near it.
-    CHECK(glide.loudDb - glide.softDb > still.loudDb - still.softDb + 2.0);
+    // The move adds to the swell: the level is 2 Z v_b / beta (20 log10 1.4 = 2.9 dB), less what
+    // the bow speed gives up to meet the string at each new node (half of it in dB: StringVoice).
+    // Measured 2.0 dB (20.6 against 18.6).
+    CHECK(glide.loudDb - glide.softDb > still.loudDb - still.softDb + 1.0);
+    // The soft end farther from the bridge and lighter is darker; the crescendo brightens.
+    CHECK(glide.loudCentroidHz > 1.05 * glide.softCentroidHz);
     CHECK(glide.periodicShare >= 0.9);
     CHECK(glide.helmholtzShare >= still.helmholtzShare - 0.05);
 }

@@ -105,6 +105,13 @@ void BowingLoop::changeDirection(int direction)
         controller_->reset();
 }
 
+void BowingLoop::rescaleBowSpeed(double scale)
+{
+    learned_.bowSpeed = clampToBox(BowCommands{learned_.frogForce, learned_.bowSpeed * scale}, box_).bowSpeed;
+    from_.bowSpeed *= scale;
+    to_.bowSpeed *= scale;
+}
+
 void BowingLoop::overrideBowSpeed(double speed, int steps)
 {
     overrideSpeed_ = speed;

@@ -88,6 +88,9 @@ public:
     // A bow change: the bow now goes `direction`. The controller starts a fresh stroke; in the
     // mirrored frame its frog force is rescaled so that the contact force runs on continuously.
     void changeDirection(int direction);
+    // The bow speed commands (the controller's own and the step's) times this, within the box:
+    // the bow moved along the string, so that it meets the string's motion at the new point.
+    void rescaleBowSpeed(double scale);
 
     // --- What may change while the loop runs
     void setController(BowController* controller) { controller_ = controller; }

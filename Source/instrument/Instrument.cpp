@@ -144,10 +144,9 @@ struct Instrument::Impl {
                                     : 1.0;
         // The bow that expression moves (expression_bow) was taught and measured on the point
         // contact; with the edge, D4 moved to beta 0.14 at pp speaks in another regime (centroid
-        // 2424 Hz against 1311 Hz), so while expression moves the bow off its beta the edge is lifted.
-        c.ribbonEdge = c.betaScale != 1.0
-                           ? 0.0
-                           : parameters.value(ParameterId::RibbonEdge) * flatHair;
+        // 2424 Hz against 1311 Hz), so while expression has moved the bow off the preset's grid node
+        // the voice lifts the edge (StringVoice::bowOffPreset).
+        c.ribbonEdge = parameters.value(ParameterId::RibbonEdge) * flatHair;
         c.tuning.a4 = parameters.value(ParameterId::TuningA4);
         for (int k = 0; k < kPitchClasses; ++k)
             c.tuning.cents[static_cast<std::size_t>(k)] = parameters.value(centsParameterFor(k));

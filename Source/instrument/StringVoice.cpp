@@ -64,6 +64,15 @@ constexpr double kAttackBeta = 0.1;
 // steps (the new node's controller starts cold, as at a bow change, and needs steps to take hold).
 constexpr double kNodeHysteresis = 0.2;
 constexpr int kStepsBetweenMoves = 3;
+// At a move the bow speed is scaled by (new beta / old beta) to this power. In Helmholtz motion the
+// string under the new point moves at v_b beta' / beta while the old point sticks, so a bow that
+// keeps its speed drags (or lags) the string there and it slips out of the motion; but the learned
+// bows hold the speed they are handed, so a full match (power 1) keeps the level of the old point
+// and the crescendo loses the move's 2.9 dB. Heard: the demo's C#5 (legato crescendo CC11 0.45 -> 1)
+// 129 of 131 steps Helmholtz away from its bow change at power 0, 126 at 1, 131 at 0.5 (131 with the
+// bow still); eight held swells and a phrase of legato and detached notes at four vibrato rates and
+// velocities likewise (docs/dynamics.md, "The bow glides").
+constexpr double kGlideSpeedMatch = 0.5;
 
 } // namespace
 
@@ -120,6 +129,7 @@ void StringVoice::reset()
     ribbonEdge_.reset();
     pendingBeta_ = 0.0;
     stepsSinceMove_ = 0;
+    bowMoved_ = false;
     hair_.reseed(kHairSeed + static_cast<std::uint64_t>(index_));  // a reset string is a new one, bow hair too
     const std::uint32_t resets = meter_.resets, nonFinite = meter_.nonFiniteCommands;
     meter_ = {};
@@ -325,14 +335,15 @@ void StringVoice::startStroke(const VoiceControls& controls, double velocity)
     // Expression moves the bow from the bridge (ExpressionDynamics.h), under the learned bow only:
     // it is the one taught at each beta. Never past the farthest learned bow.
     presetBeta_ = controls_.beta;
-    const double strokeBeta = expressionBeta();
+    const double strokeBeta = atPresetNode(expressionBeta());
     controllerBeta_ = strokeBeta;
     pendingBeta_ = 0.0;
     stepsSinceMove_ = 0;
     // The move asked for, not the grid node's (0.1224 / 0.1, not 0.12 / 0.10): measured, following
     // the node's made D at expression 0.25 raucous (docs/dynamics.md), a sign of how sensitive the
     // soft end is under the learned bows away from beta 0.1.
-    strokeBetaRatio_ = strokeBeta / presetBeta_;
+    bowMoved_ = bowOffPreset();
+    strokeBetaRatio_ = bowMoved_ ? strokeBeta / presetBeta_ : 1.0;
     // A harmonic is bowed nearer the bridge, at the same place relative to the vibrating segment
     // (on the 51-point grid, bowed at beta 0.1 the twelfth's bow sits 0.3 of its segment in and the
     // string locks to 1.56 f0 instead).
@@ -366,8 +377,9 @@ void StringVoice::startStroke(const VoiceControls& controls, double velocity)
     Attack attack = attackFor(velocity, *open_, pitchRatio_);
     // The attack's force was chosen inside the band at beta 0.1 (AttackMapping.h); the band's floor
     // moves as F_min = C Z v_b / beta (arco reproduce schelleng), and the attack with it.
-    if (controllerBeta_ != kAttackBeta)
-        attack.contactForce *= kAttackBeta / controllerBeta_;
+    const double attackBeta = bowOffPreset() ? controllerBeta_ : presetBeta_;
+    if (attackBeta != kAttackBeta)
+        attack.contactForce *= kAttackBeta / attackBeta;
     loop_.startStroke({loop_.frogForceFor(attack.contactForce), loop_.settings().amplitudeReferenceSpeed}, controller(),
                       /*resetString=*/false);
     // On the Guettler band for the force; but a very light bow (manual, far below the box) would
@@ -396,6 +408,18 @@ double StringVoice::expressionBeta() const
     return beta;
 }
 
+double StringVoice::atPresetNode(double beta) const
+{
+    const double n = loop_.string().scheme().intervals;
+    return std::lround(beta * n) == std::lround(presetBeta_ * n) ? presetBeta_ : beta;
+}
+
+bool StringVoice::bowOffPreset() const
+{
+    const double n = loop_.string().scheme().intervals;
+    return std::lround(controllerBeta_ * n) != std::lround(presetBeta_ * n);
+}
+
 void StringVoice::followSchellengFloor()
 {
     const bool held = gesture_ == Gesture::Attack || gesture_ == Gesture::Sustain;
@@ -404,6 +428,8 @@ void StringVoice::followSchellengFloor()
     const double n = loop_.string().scheme().intervals;
     const double node = std::round(controllerBeta_ * n);
     strokeBetaRatio_ = std::clamp(expressionBeta(), (node - 0.5) / n, (node + 0.5) / n) / presetBeta_;
+    if (!bowOffPreset())
+        strokeBetaRatio_ = 1.0;
 }
 
 void StringVoice::followExpressionBow()
@@ -417,7 +443,7 @@ void StringVoice::followExpressionBow()
     if (std::fabs(asked - node) < 0.5 + kNodeHysteresis)
         return;
     const double next = node + (asked > node ? 1.0 : -1.0);
-    controllerBeta_ = std::round(asked) == next ? asked / n : next / n;
+    controllerBeta_ = atPresetNode(std::round(asked) == next ? asked / n : next / n);
     pendingBeta_ = harmonicNumber_ > 1 ? std::max(kLowestHarmonicBeta, controllerBeta_ / harmonicNumber_) : controllerBeta_;
 }
 
@@ -425,8 +451,14 @@ void StringVoice::followExpressionBow()
 // from a clean state, as at a bow change.
 void StringVoice::moveBowNow()
 {
+    // The string under the new point moves at v_b beta' / beta in Helmholtz motion: the bow meets
+    // it half-way in dB (kGlideSpeedMatch), then the controller carries on from there.
+    const double from = loop_.string().scheme().bowNode;
+    const double to = static_cast<double>(std::lround(pendingBeta_ * loop_.string().scheme().intervals));
+    loop_.rescaleBowSpeed(std::pow(to / from, kGlideSpeedMatch));
     loop_.string().moveBow(pendingBeta_);
     ribbonEdge_.reset();
+    bowMoved_ = bowOffPreset();
     pendingBeta_ = 0.0;
     stepsSinceMove_ = 0;
     BowController* next = controller();
@@ -534,7 +566,7 @@ float StringVoice::nextSample()
     double force = bow.force * controls_.forceCompensation;
     if (controls_.bowNoise > 0.0)
         force *= 1.0 + controls_.bowNoise * hair_.next(std::fabs(bow.velocity) * loop_.secondsPerSample());
-    const double edge = controls_.ribbonEdge;
+    const double edge = bowMoved_ ? 0.0 : controls_.ribbonEdge;
     const StringSample out = loop_.play(force * (1.0 - edge), bow.velocity);
     if (edge > 0.0)
         loop_.string().applyRibbonEdge(ribbonEdge_, force * edge, bow.velocity);

@@ -213,6 +213,11 @@ private:
     // The force's share of the bow's move, expressionBeta() over the preset's, kept within the
     // half-node around where the bow sits (at a stroke's start: the move asked for).
     void followSchellengFloor();
+    // Expression has moved the bow off the preset's grid node. While it has not, the bow is the
+    // preset's in every respect: the force's Schelleng factor, the attack's force and the hair's edge.
+    bool bowOffPreset() const;
+    // A bow position on the preset's grid node is the preset's beta itself.
+    double atPresetNode(double beta) const;
     void applyControls();
     BowController* controller() const;
     void updatePitch();
@@ -252,6 +257,7 @@ private:
     double presetBeta_ = 0.1;       // the beta parameter when the stroke began
     double pendingBeta_ = 0.0;      // where the bow moves at the next sticking sample (0: it stays)
     int stepsSinceMove_ = 0;        // control steps since the bow last moved
+    bool bowMoved_ = false;         // the bow sits off the preset's node (the hair's edge lifted there)
 
     // Pitch
     int note_ = -1;          // semitones above the open string
