@@ -55,7 +55,7 @@ TEST_CASE("from pp to ff a held note spans at least 24 dB, periodic at both ends
     const double press = parameterInfo(ParameterId::ExpressionPress).defaultValue;
     const double range = parameterInfo(ParameterId::ExpressionRange).defaultValue;
     for (int midi : {55, 62, 69, 76}) {
-        // With expression_bow 0 the bow stays at beta 0.1; at the default 0.4 it moves to 0.14 at pp.
+        // The default bow stays at beta 0.1; with expression_bow 0.4 it moves to 0.14 at pp.
         for (double bow : {0.0, 0.4}) {
             const HeardDynamic pp = hold(midi, 0.0, 10, press, range, bow);
             const HeardDynamic ff = hold(midi, 1.0, 127, press, range, bow);
@@ -117,7 +117,7 @@ TEST_CASE("expression moves the bow away from the bridge at the soft end, under 
     const double press = parameterInfo(ParameterId::ExpressionPress).defaultValue;
     const HeardDynamic moved = hold(62, 0.0, 64, press, range, 0.4);
     const HeardDynamic still = hold(62, 0.0, 64, press, range, 0.0);
-    CHECK(parameterInfo(ParameterId::ExpressionBow).defaultValue == 0.4);  // on by default: see docs/dynamics.md
+    CHECK(parameterInfo(ParameterId::ExpressionBow).defaultValue == 0.0);  // opt-in: see docs/dynamics.md
     INFO("D4 at expression 0: beta " << moved.beta << ", " << moved.rmsDb << " dBFS, centroid " << moved.centroidHz
                                      << " Hz, periodic " << moved.periodicShare << "; with expression_bow 0: beta " << still.beta
                                      << ", " << still.rmsDb << " dBFS, " << still.centroidHz << " Hz");
@@ -198,8 +198,8 @@ HeldSwell swellD4(double bow)
 
 TEST_CASE("inside a held crescendo and diminuendo the bow glides with expression, and stays periodic", "[dynamics]")
 {
-    const HeldSwell glide = swellD4(parameterInfo(ParameterId::ExpressionBow).defaultValue), still = swellD4(0.0);
-    INFO("expression_bow at its default: beta " << glide.betaSoft << " -> " << glide.betaLoud << " -> " << glide.betaSoftAgain << ", "
+    const HeldSwell glide = swellD4(0.4), still = swellD4(0.0);
+    INFO("expression_bow 0.4: beta " << glide.betaSoft << " -> " << glide.betaLoud << " -> " << glide.betaSoftAgain << ", "
          << glide.softDb << " -> " << glide.loudDb << " dBFS, centroid " << glide.softCentroidHz << " -> "
          << glide.loudCentroidHz << " Hz, periodic " << glide.periodicShare << ", Helmholtz steps "
          << glide.helmholtzShare << "; expression_bow 0: " << still.softDb << " -> " << still.loudDb << " dBFS, periodic "

@@ -75,8 +75,10 @@ const std::array<ParameterInfo, kParameterCount> kTable{{
     {P::Sympathetic, "sympathetic", "Sympathetic strings", "", 0, 1, 1.0, {}, 0.05},
     // The bow towards the bridge in a crescendo (docs/dynamics.md): beta x (1 + this)^(1 - expression),
     // at each stroke and gliding a grid node at a time inside it, under the learned bow taught at
-    // that beta; 0: the bow stays at beta. Expression 1 is the preset's bow at any value.
-    {P::ExpressionBow, "expression_bow", "Expression moves the bow", "", 0, 1, 0.4, {}, 0.0},
+    // that beta; 0: the bow stays at beta. Expression 1 is the preset's bow at any value. Off by
+    // default: at 0.4 the soft end at beta 0.14 still slips twice a period on E and in some soft
+    // starts, and G3 at expression 0.5 settles slower (docs/dynamics.md, "Why it is still off").
+    {P::ExpressionBow, "expression_bow", "Expression moves the bow", "", 0, 1, 0.0, {}, 0.0},
     // The controllers learned the band at rosin 1; both Schelleng limits scale as 1 / (mu_s - mu_d),
     // so a player on worn rosin presses harder by 1 / rosin to stay in it (docs/instrument.md).
     {P::RosinCompensation, "rosin_compensation", "Rosin compensation", "", 0, 1, 1.0, {}, 0.0},
