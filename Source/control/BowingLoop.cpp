@@ -111,6 +111,13 @@ void BowingLoop::scaleLearnedForce(double factor)
     to_ = appliedTarget();
 }
 
+void BowingLoop::rescaleBowSpeed(double scale)
+{
+    learned_.bowSpeed = clampToBox(BowCommands{learned_.frogForce, learned_.bowSpeed * scale}, box_).bowSpeed;
+    from_.bowSpeed *= scale;
+    to_.bowSpeed *= scale;
+}
+
 void BowingLoop::overrideBowSpeed(double speed, int steps)
 {
     overrideSpeed_ = speed;
