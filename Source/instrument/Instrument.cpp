@@ -134,6 +134,7 @@ struct Instrument::Impl {
         c.strokeMode = static_cast<StrokeModeKind>(static_cast<int>(parameters.value(ParameterId::StrokeMode)));
         c.intonation = parameters.value(ParameterId::Intonation);
         c.bowNoise = parameters.value(ParameterId::BowNoise);
+        c.attackBite = parameters.value(ParameterId::AttackBite);
         // A player tilts the bow for piano and plays forte on flat hair: the far edge carries its
         // full share at expression 1 and kTiltedEdge of it at 0 (a tilted ribbon still touches
         // the string across a few millimetres). With expression_range 0 expression moves nothing,

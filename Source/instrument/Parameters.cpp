@@ -90,6 +90,10 @@ const std::array<ParameterInfo, kParameterCount> kTable{{
     // released pizzicato's). Without it the old note rings on for seconds under the new one, at
     // another pitch (docs/instrument.md, "The finger lifts").
     {P::FingerLift, "finger_lift", "Finger lift after a crossing", "ms", 0, 1000, 50, {}, 0.0},
+    // A soft stroke's bow bites: its attack presses harder than the velocity's scale of the force for
+    // its first steps, then eases to it. Scaled down with its speed, the soft attack multiply slips
+    // for 2-3 steps on G and D (docs/instrument.md, "The soft attack bites").
+    {P::AttackBite, "attack_bite", "Soft attack bite", "", 0, 1, 0.4, {}, 0.0},
 }};
 
 } // namespace

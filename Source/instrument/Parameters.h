@@ -64,6 +64,7 @@ enum class ParameterId : int {
     RosinCompensation, // 0..1: the learned bow presses harder on less rosin, force x rosin^-c (docs/instrument.md); 0 = as commanded
     RibbonEdge,        // share of the bow force on the hair ribbon's far edge, the next grid node (docs/instrument.md); 0 = the paper's point contact
     FingerLift,        // ms after a note starts on another string that a ringing stopped note's finger lifts and mutes it; 0 = the finger stays
+    AttackBite,        // the extra share of force a soft attack presses with for its first steps (docs/instrument.md); 0 = the attack mapping's force
     Count
 };
 

@@ -54,6 +54,23 @@ constexpr double kStopShare = 0.35;
 constexpr double kTurnForceShare = 0.22;
 constexpr double kLightVelocity = 0.55, kLightRamp = 0.2;
 constexpr int kLightenedStrings = 2;  // G and D
+// The soft attack bites (the attack_bite parameter; docs/instrument.md, "The soft attack bites").
+// Velocity scales a controlled stroke's force with its speed (velocityDynamic, 0.4 at velocity 0),
+// but friction's Stribeck part falls over an absolute 0.1 m/s, so (the likely reason, not proven) a
+// slow attack is not a scaled loud one: at velocity 10-30 the attack multiply slips for 2-3 control steps on G and D (G3 v10:
+// 122 ms to settle). A player's soft stroke keeps some weight as the bow starts and releases it
+// once the string speaks: the force is raised by attack_bite x (1 - velocity / kBiteVelocity) for
+// kBiteHold and eased back (half cosine) over kBiteRelease, on the force only (the acceleration
+// stays the mapping's). Chosen over a neighbourhood (bite 0.4-0.6, hold and release 35-100 ms,
+// kBiteVelocity 0.3-0.4: alike, and 0.3 leaves velocity 40 and up as they were; a bite held the whole
+// stroke did no better).
+// Measured at full expression. Under a softer expression the attack is another (the bow slower
+// still, the force lower again: ExpressionDynamics.h), and there the bite measured worse (G at
+// expression 0-0.25, velocity 10-30: 65 -> 101 ms mean), so it fades out with expression's speed
+// scale, fully off at kBiteDynamicFloor (expression 0.5 at the default 18 dB range).
+constexpr double kBiteVelocity = 0.3;
+constexpr double kBiteDynamicFloor = 0.35;
+constexpr double kBiteHold = 0.07, kBiteRelease = 0.07;  // s of sounding time
 constexpr double kAlternateFirstStroke = 0.15;  // of the bow from the frog, where alternate bowing starts
 
 // The bow position the attack mapping's forces were chosen at (AttackMapping.h).
@@ -107,6 +124,7 @@ void StringVoice::reset()
     gesture_ = Gesture::Idle;
     reversing_ = false;
     turnLightening_ = strokeVelocity_ = 0.0;
+    strokeTime_ = biteShare_ = 0.0;
     heldCount_ = 0;
     note_ = -1;
     midiNote_ = -1;
@@ -379,6 +397,10 @@ void StringVoice::startStroke(const VoiceControls& controls, double velocity)
     bowedPeak_ = 0.0;
     gesture_ = bowing_.attackRamp ? Gesture::Attack : Gesture::Sustain;
     gestureTime_ = 0.0;
+    strokeTime_ = 0.0;
+    biteShare_ = scaled && bowing_.attackRamp ? controls_.attackBite * std::clamp(1.0 - velocity / kBiteVelocity, 0.0, 1.0) *
+                                                    std::clamp((controls_.dynamic - kBiteDynamicFloor) / (1.0 - kBiteDynamicFloor), 0.0, 1.0)
+                                              : 0.0;
     reversing_ = false;
     silent_ = false;
     quietPeak_ = 0.0;
@@ -479,6 +501,8 @@ StringVoice::BowMotion StringVoice::playGesture(const BowAtContact& commanded)
         break;
     }
 
+    if (gesture_ == Gesture::Attack || gesture_ == Gesture::Sustain)
+        force *= bite(dt);
     double velocity = loop_.direction() * speed;
     if (reversing_) {
         // The bow slows down to zero (a quarter cosine) and speeds up the other way (a quarter sine).
@@ -501,6 +525,21 @@ StringVoice::BowMotion StringVoice::playGesture(const BowAtContact& commanded)
     contactForce_ = force;
     bowSpeed_ = velocity;
     return {force, velocity};
+}
+
+double StringVoice::bite(double dt)
+{
+    if (biteShare_ <= 0.0)
+        return 1.0;
+    strokeTime_ += dt;
+    const double t = strokeTime_ - kBiteHold;
+    if (t <= 0.0)
+        return 1.0 + biteShare_;
+    if (t >= kBiteRelease) {
+        biteShare_ = 0.0;
+        return 1.0;
+    }
+    return 1.0 + biteShare_ * 0.5 * (1.0 + std::cos(std::numbers::pi * t / kBiteRelease));
 }
 
 // A bow change begins when a held bow reaches the tip or the frog.

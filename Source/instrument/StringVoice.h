@@ -79,6 +79,7 @@ struct VoiceControls {
     ArticulationKind articulation = ArticulationKind::Arco;
     double pizzicatoPosition = 0.22;  // fraction of the sounding length from the bridge
     double pizzicatoWidth = 0.04;     // fraction of the sounding length
+    double attackBite = 0.0;          // the softest attack's extra share of force (StringVoice.cpp, kBiteVelocity)
 };
 
 // A pizzicato's pluck force (N) for a velocity 0..1: 0.15 N (a whisper) to 2.5 N, rising as the
@@ -201,6 +202,8 @@ private:
     float recoverFromBlowUp();
     void reportStep();
     void startStroke(const VoiceControls& controls, double velocity);
+    // The soft attack's bite this sample (a factor on the force), on the stroke's clock.
+    double bite(double dt);
     void startStep();
     // Expression's bow position (ExpressionDynamics.h): the stroke's preset beta times expression's
     // scale, under the learned bow only (the one taught at each beta), never past the farthest
@@ -277,6 +280,8 @@ private:
     double reversalTime_ = 0.0, reversalTurn_ = 0.0, reversalLength_ = 0.0;  // s; the bow's speed is zero at the turn
     double turnLightening_ = 0.0;  // the share of the force the stopping bow sheds by the turn (loud strokes on G and D)
     double strokeVelocity_ = 0.0;  // the stroke's note-on velocity, 0..1
+    double strokeTime_ = 0.0;      // s of sounding time since the stroke began
+    double biteShare_ = 0.0;       // the soft attack's extra share of force (0 once it has eased off)
     double contactForce_ = 0.0, bowSpeed_ = 0.0;  // at the contact this sample (speed signed)
     double noteDynamic_ = 1.0;     // the stroke's velocity as a scale of bow speed and force
 
