@@ -68,6 +68,10 @@ constexpr int kLightenedStrings = 2;  // G and D
 // still, the force lower again: ExpressionDynamics.h), and there the bite measured worse (G at
 // expression 0-0.25, velocity 10-30: 65 -> 101 ms mean), so it fades out with expression's speed
 // scale, fully off at kBiteDynamicFloor (expression 0.5 at the default 18 dB range).
+// It was measured on the hair ribbon at the mapping's bow position, and only there does it help:
+// on the point contact (ribbon_edge 0) it made G's soft attacks slower (G3-C#4 at velocity 10-30:
+// 90 -> 139 ms mean), and so it did with the bow farther from the bridge (flautando, beta 0.16:
+// 73 -> 199 ms), why not found. So the bite is off on the point contact and beyond kAttackBeta.
 constexpr double kBiteVelocity = 0.3;
 constexpr double kBiteDynamicFloor = 0.35;
 constexpr double kBiteHold = 0.07, kBiteRelease = 0.07;  // s of sounding time
@@ -398,9 +402,10 @@ void StringVoice::startStroke(const VoiceControls& controls, double velocity)
     gesture_ = bowing_.attackRamp ? Gesture::Attack : Gesture::Sustain;
     gestureTime_ = 0.0;
     strokeTime_ = 0.0;
-    biteShare_ = scaled && bowing_.attackRamp ? controls_.attackBite * std::clamp(1.0 - velocity / kBiteVelocity, 0.0, 1.0) *
-                                                    std::clamp((controls_.dynamic - kBiteDynamicFloor) / (1.0 - kBiteDynamicFloor), 0.0, 1.0)
-                                              : 0.0;
+    const bool bites = scaled && bowing_.attackRamp && controls_.ribbonEdge > 0.0 && controllerBeta_ <= kAttackBeta + 1e-9;
+    biteShare_ = bites ? controls_.attackBite * std::clamp(1.0 - velocity / kBiteVelocity, 0.0, 1.0) *
+                             std::clamp((controls_.dynamic - kBiteDynamicFloor) / (1.0 - kBiteDynamicFloor), 0.0, 1.0)
+                       : 0.0;
     reversing_ = false;
     silent_ = false;
     quietPeak_ = 0.0;
