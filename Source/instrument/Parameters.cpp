@@ -95,6 +95,10 @@ const std::array<ParameterInfo, kParameterCount> kTable{{
     // The ear hears the note an octave up (two equal slips a period, near the bridge at a light
     // force) and the player presses until it speaks (instrument/OctavePress.h).
     {P::OctavePress, "octave_press", "Press out of an octave", "", 0, 1, 0.5, {}, 0.0},
+    // A soft stroke's bow bites: its attack presses harder than the velocity's scale of the force for
+    // its first steps, then eases to it. Scaled down with its speed, the soft attack multiply slips
+    // for 2-3 steps on G and D (docs/instrument.md, "The soft attack bites").
+    {P::AttackBite, "attack_bite", "Soft attack bite", "", 0, 1, 0.4, {}, 0.0},
 }};
 
 } // namespace
