@@ -1,6 +1,8 @@
 // A note heard an octave up is pressed until it speaks: E5 re-bowed softly near the bridge
 // (sul-ponticello, velocity 10) settles into two equal slips a period, heard +1200 c, and holds it
-// for the whole note under the learned bow alone.
+// for the whole note under the learned bow alone. The soft attack's bite (attack_bite) keeps this
+// note out of the octave by another means, so it is off here: the press is the player's answer to an
+// octave from any cause, and this is the one measured.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -20,6 +22,7 @@ HeardNote rebowedSoftE5(double press)
     Instrument& instrument = shippedInstrument({{ParameterId::OctavePress, press}});
     applyPreset(instrument, loadPreset(std::string(ARCO_TEST_RESOURCES) + "/../presets/sul-ponticello.json"));
     instrument.setParameter(ParameterId::OctavePress, press);
+    instrument.setParameter(ParameterId::AttackBite, 0.0);
     (void)render(instrument, {}, 0.5, 256);  // the preset's ramps arrive before the notes
     const double v = 10.0 / 127.0;
     const std::vector<PhraseNote> notes{{76, v, 0.05, 1.2}, {76, v, 1.6, 0.9}};
