@@ -201,10 +201,12 @@ TEST_CASE("on worn rosin the learned bow presses harder and G#4 speaks, at rosin
     Instrument instrument(shippedSetup());
     instrument.prepare(48000.0, 256);
     const Preset worn = findFactoryPreset("worn-rosin", ARCO_TEST_RESOURCES);
-    auto heardAt = [&](double compensation) {
+    // The compensation alone: the player's press on an octave heard (octave_press) off.
+    auto heardAt = [&](double compensation, double octavePress = 0.0) {
         instrument.reset();
         applyPreset(instrument, worn);
         instrument.setParameter(ParameterId::RosinCompensation, compensation);
+        instrument.setParameter(ParameterId::OctavePress, octavePress);
         instrument.reset();
         // G#4 on the D string at velocity 50: as commanded (compensation 0) the bow, at half the
         // rosin, never leaves a motion an octave up (measured +1200 c: raucous, periodic 0.00, on
@@ -218,6 +220,10 @@ TEST_CASE("on worn rosin the learned bow presses harder and G#4 speaks, at rosin
     CHECK(pressed.periodicShare >= kPeriodicShare);
     CHECK(std::fabs(pressed.cents) < 5.0);
     CHECK(pressed.settlingSeconds <= kSettledWithin);
+    // Uncompensated, the ear hears the octave and the player presses out of it (measured 157 ms).
+    const NoteMeasure octavePressed = heardAt(0.0, parameterInfo(ParameterId::OctavePress).defaultValue);
+    CAPTURE(octavePressed.cents, octavePressed.settlingSeconds);
+    CHECK(std::fabs(octavePressed.cents) < 5.0);
 
     // Rosin 1: the force is the command whatever the compensation, sample for sample.
     auto rendered = [&](double compensation) {
