@@ -172,7 +172,6 @@ public:
         // The last root with the slope and curvature of F there: the next solve starts one Halley
         // step from it towards the new v*, as the bow node's does.
         double lastV = 0.0, lastVStar = 0.0, lastSlope = 1.0, lastCurvature = 0.0;
-        ContactCounters counters;  // how hard the edge's solve works (not reset by reset())
         explicit RibbonEdge(const ContactSolver& bow) : solver(bow.friction(), bow.shape(), bow.settings()) {}
         void reset()
         {
@@ -193,21 +192,9 @@ public:
         const double free = u[j];
         const double vStar = (free - old[j]) * inverseTwoK_ - bowSpeed;
         edge.solver.setCoefficient(scheme_.aPerNewton * contactForce);
-        // The seed: one Halley step from the last root, as the bow node's, while that step bends
-        // little. The edge's light force lets its v* sweep much of the stick range from one sample
-        // to the next, and then the step bends too far: there the stick root's linear estimate from
-        // rest, v* / F'(0), is the better seed (where the Newton step from the last root, clamped to
-        // the branch, started next to the fold and bisected in 12 % of the edge's stick solves).
-        const double dv = (vStar - edge.lastVStar) / edge.lastSlope;
-        const double bend = dv * edge.lastCurvature / (2.0 * edge.lastSlope);
-        const double farSeed = edge.phase == ContactPhase::Stick ? vStar / edge.solver.slopeAtRest() : edge.lastV + dv;
         const ContactSolution sol =
-            edge.solver.solve(vStar, edge.phase, std::fabs(bend) < 0.5 ? edge.lastV + dv / (1.0 + bend) : farSeed);
+            edge.solver.solve(vStar, edge.phase, halleySeed(edge.lastV, edge.lastVStar, edge.lastSlope, edge.lastCurvature, vStar));
         u[j] = free + scheme_.forceGain * (sol.relativeVelocity - vStar) / scheme_.aPerNewton;
-        edge.counters.solves++;
-        edge.counters.iterations += sol.iterations;
-        edge.counters.bisections += sol.bisected;
-        edge.counters.capped += sol.capped;
         edge.phase = sol.phase;
         edge.lastV = sol.relativeVelocity;
         edge.lastVStar = vStar;

@@ -22,7 +22,7 @@ ContactSolver::ContactSolver(const FrictionCurve& friction, const ContactSolverS
 
 ContactSolver::ContactSolver(const FrictionCurve& friction, const FrictionShape& shape,
                              const ContactSolverSettings& settings)
-    : friction_(friction), restSlope_(friction.evaluate(0.0).slope), settings_(settings), shape_(shape)
+    : friction_(friction), settings_(settings), shape_(shape)
 {
     if (!shape.describes(friction))
         throw std::invalid_argument("ContactSolver: the friction shape was located for another friction law");
@@ -49,7 +49,6 @@ void ContactSolver::setFrictionScale(double scale)
     const FrictionCurve friction(friction_.constants(), scale);  // may throw: before anything changes
     shape_ = updateFrictionShape(shape_, friction);
     friction_ = friction;
-    restSlope_ = friction.evaluate(0.0).slope;
     table_.built = false;
     tableRequests_ = 0;
     rangeLow_ = 1.0;

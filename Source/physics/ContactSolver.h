@@ -142,9 +142,6 @@ public:
 
     // F'(v) = 1 + a phi'(v).
     double slope(double v) const { return 1.0 + a_ * friction_.evaluate(v).slope; }
-    // F'(0), the same bits as slope(0.0) from phi'(0) kept per friction law: the stick branch's
-    // slope at rest, whose v* / F'(0) seeds a stick root (BowedString::applyRibbonEdge).
-    double slopeAtRest() const { return 1.0 + a_ * restSlope_; }
 
 private:
     struct ExactFriction {
@@ -399,7 +396,6 @@ private:
     void forgetFolds();
 
     FrictionCurve friction_;
-    double restSlope_ = 0.0;  // phi'(0) of friction_
     ContactSolverSettings settings_;
     FrictionShape shape_;
     std::shared_ptr<const FrictionTable> frictionTable_;  // ContactSolveMethod::Fast only
