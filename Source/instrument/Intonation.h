@@ -51,7 +51,7 @@ public:
     static constexpr double kPeriodicAperiodicity = 0.1;  // as diagnostics/PitchTracker.h: HNR > 9.5 dB
     // The bridge force against itself half a period back, as a share of its power, below which the
     // note is heard an octave up (octaveHeard). Measured: E5 heard +1200 c on the body's output
-    // (YIN) left 0.17-0.22 of the string's force; two unequal slips heard at the note's pitch
+    // (YIN) left 0.17-0.31 of the string's force; two unequal slips heard at the note's pitch
     // 1.0-1.25; Helmholtz motion 1.4-1.6. The body, loudest over 2-3 kHz, hears the octave before
     // the string's own force repeats at half its period.
     static constexpr double kOctaveAperiodicity = 0.4;

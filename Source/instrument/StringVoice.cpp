@@ -401,7 +401,7 @@ void StringVoice::startStroke(const VoiceControls& controls, double velocity)
     Attack attack = attackFor(velocity, *open_, pitchRatio_);
     // The attack's force was chosen inside the band at beta 0.1 (AttackMapping.h); the band's floor
     // moves as F_min = C Z v_b / beta (arco reproduce schelleng), and the attack with it.
-    const double attackBeta = bowOffPreset() ? controllerBeta_ : presetBeta_;
+    const double attackBeta = bowMoved_ ? controllerBeta_ : presetBeta_;
     if (attackBeta != kAttackBeta)
         attack.contactForce *= kAttackBeta / attackBeta;
     loop_.startStroke({loop_.frogForceFor(attack.contactForce), loop_.settings().amplitudeReferenceSpeed}, controller(),
@@ -437,17 +437,15 @@ double StringVoice::expressionBeta() const
     return beta;
 }
 
-double StringVoice::atPresetNode(double beta) const
+bool StringVoice::onPresetNode(double beta) const
 {
     const double n = loop_.string().scheme().intervals;
-    return std::lround(beta * n) == std::lround(presetBeta_ * n) ? presetBeta_ : beta;
+    return std::lround(beta * n) == std::lround(presetBeta_ * n);
 }
 
-bool StringVoice::bowOffPreset() const
-{
-    const double n = loop_.string().scheme().intervals;
-    return std::lround(controllerBeta_ * n) != std::lround(presetBeta_ * n);
-}
+double StringVoice::atPresetNode(double beta) const { return onPresetNode(beta) ? presetBeta_ : beta; }
+
+bool StringVoice::bowOffPreset() const { return !onPresetNode(controllerBeta_); }
 
 void StringVoice::followSchellengFloor()
 {

@@ -223,6 +223,7 @@ private:
     bool bowOffPreset() const;
     // A bow position on the preset's grid node is the preset's beta itself.
     double atPresetNode(double beta) const;
+    bool onPresetNode(double beta) const;
     void applyControls();
     BowController* controller() const;
     void updatePitch();
